@@ -1,7 +1,8 @@
 """Argument checks shared by every module (internal).
 
 Each check raises at the call that received the bad value, with a message that names the
-argument and shows the value, as DESIGN.md asks: ``ValueError: t must be finite, got nan``.
+argument and shows the value (see docs/architecture.md, "Checks"):
+``ValueError: t must be finite, got nan``.
 """
 
 from __future__ import annotations
@@ -29,6 +30,28 @@ def real(name: str, value: Any) -> float:
     if not math.isfinite(x):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return x
+
+
+def is_finite_value(value: Any) -> bool:
+    """False if ``value`` is a NaN or infinite number, or a vector (tuple, list, array,
+    ``Vector2``...) holding one; True for anything else (a colour name, an object).
+
+    >>> is_finite_value(1.5), is_finite_value((0.0, float("nan"))), is_finite_value("red")
+    (True, False, True)
+    """
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, (int, str, bytes)):
+        return True
+    if isinstance(value, (np.ndarray, np.generic)):
+        return value.dtype.kind not in "fc" or bool(np.isfinite(value).all())
+    if hasattr(value, "__len__") and hasattr(value, "__getitem__"):
+        try:
+            items = list(value)
+        except TypeError:
+            return True
+        return all(is_finite_value(v) for v in items)
+    return True
 
 
 def positive(name: str, value: Any) -> float:

@@ -11,11 +11,17 @@ Callbacks are not called while an update renders; they are appended to an event 
 then fired sorted by ``(key, seq)``: time order, and emission order for equal times (a
 Tweener folds the order its animations were added into ``seq``, so equal times across
 animations go by that order).
+
+A callback that raises never keeps the others from firing: :func:`fire` calls every
+pending callback and then raises what was raised (see :func:`raise_all`), or hands each
+error to the driver as it happens (a Tweener kills the animation that raised).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import itertools
+import sys
+from collections.abc import Callable, Sequence
 from typing import Any, TypeAlias
 
 #: One pending callback: (driver time, emission index, animation (anything with a ``_gen``
@@ -54,11 +60,44 @@ class Clock:
         return self.now
 
 
-def fire(events: list[Event]) -> None:
+def fire(events: list[Event], on_error: Callable[[Any, Exception], None] | None = None) -> None:
     """Call the pending callbacks in time order, skipping those whose animation has been
-    killed, restarted or sought since the event was recorded (its generation moved on)."""
+    killed, restarted or sought since the event was recorded (its generation moved on).
+
+    A callback that raises does not stop the others. With ``on_error``, each error is
+    passed to ``on_error(animation, error)`` as it happens; without, the errors are raised
+    together once every callback has fired (:func:`raise_all`).
+    """
     if len(events) > 1:
         events.sort()  # by (key, seq): seq is unique, so the animations are never compared
+    errors: list[Exception] = []
     for _key, _seq, anim, gen, fn in events:
         if anim._gen == gen:
-            fn()
+            try:
+                fn()
+            except Exception as exc:  # (not BaseException: Ctrl-C and exit still stop at once)
+                if on_error is None:
+                    errors.append(exc)
+                else:
+                    on_error(anim, exc)
+    if errors:
+        raise_all(errors, "callbacks raised in one update")
+
+
+def raise_all(errors: Sequence[Exception], what: str) -> None:
+    """Raise ``errors`` (at least one): a single error as it is, with its own traceback;
+    several as an ``ExceptionGroup`` named ``what`` on Python 3.11+, and on 3.10 the first
+    with the others chained behind it as its ``__context__`` (the traceback printout shows
+    them all)."""
+    if len(errors) == 1:
+        raise errors[0]
+    if sys.version_info >= (3, 11):
+        raise ExceptionGroup(f"{len(errors)} {what}", list(errors))  # noqa: F821 (3.11+)
+    seen = {id(e) for e in errors}
+    for first, nxt in itertools.pairwise(errors):
+        tail: BaseException = first
+        while tail.__context__ is not None and id(tail.__context__) not in seen:
+            tail = tail.__context__  # keep the error's own context; hang the next one after it
+        if tail.__context__ is None:
+            tail.__context__ = nxt
+    raise errors[0]

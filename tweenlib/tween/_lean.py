@@ -6,7 +6,7 @@ so they fall together. Each frame, for every row: ``u = now − t_act``; while
 ``u < duration`` write ``(1 − e)·a + e·b`` with ``e = ease(u / duration)`` to
 ``ref().<name>``; otherwise (the end, a gone target) the row *falls* back to its tween.
 
-Two evaluation paths, as DESIGN.md asks:
+Two evaluation paths (see docs/architecture.md):
 
 - scalar: a Python loop over the rows (few rows; no numpy call);
 - batch: from :data:`BATCH_MIN` rows up, rows with a built-in ease are grouped by ease
@@ -16,6 +16,9 @@ Two evaluation paths, as DESIGN.md asks:
 
 Rows added after a batch was built run on the scalar path until they are a quarter of the
 batch; rows that fall are masked out; the batch is rebuilt when a quarter is dead.
+
+A row whose write raises (a setter that refuses the value) or whose ease raises is taken
+out and reported with its error as *broken*; the other rows are still written.
 """
 
 from __future__ import annotations
@@ -36,6 +39,9 @@ __all__ = ["BATCH_MIN", "LeanRows"]
 BATCH_MIN = 256
 
 Row = tuple[Any, ...]
+
+#: Tweens whose row raised, with the error (the Tweener kills them and raises after the frame).
+Broken = list[tuple[Any, Exception]]
 
 
 #: Calls a weak reference (all batch rows hold ``weakref.ref``; see ``_batchable``).
@@ -79,55 +85,44 @@ class _Group:
         self.live = np.ones(len(rows), dtype=bool)
         self.nlive = len(rows)
 
-    def run(self, now: float, fell: list[Any]) -> None:
+    def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         u = now - self.t_act
         over = u >= self.dur
         if over.any():
             for i in np.flatnonzero(over & self.live).tolist():
-                self._fall(i, fell)
+                self._take_out(i, fell)
         e = self.ease(np.clip(u / self.dur, 0.0, 1.0))
         vals = ((1.0 - e) * self.a + e * self.b).tolist()
-        if self.nlive == len(vals):
-            self._write_all(vals, fell)
-        else:
-            self._write_live(vals, fell)
-
-    def _write_all(self, vals: list[float], fell: list[Any]) -> None:
-        if not self.check:
+        if self.nlive == len(vals) and not self.check:
             try:  # the common case as one C-level loop: deref, setattr
                 _consume(map(setattr, map(_deref, self.refs), self.names, vals))
                 return
-            except AttributeError:
-                pass  # a target is gone (None has no attribute): the careful loop below
-        if self.check:
-            for i, (ref, name, v) in enumerate(zip(self.refs, self.names, vals, strict=True)):
-                obj = ref()
-                if obj is None or not obj.alive():
-                    self._fall(i, fell)
-                else:
-                    setattr(obj, name, v)
-            return
-        for i, (ref, name, v) in enumerate(zip(self.refs, self.names, vals, strict=True)):
-            obj = ref()
-            if obj is None:
-                self._fall(i, fell)
-            else:
-                setattr(obj, name, v)
+            except Exception:
+                pass  # a target is gone (None has no attribute) or a write raised: row by row
+        self._write_rows(vals, fell, broken)
 
-    def _write_live(self, vals: list[float], fell: list[Any]) -> None:
+    def _write_rows(self, vals: list[float], fell: list[Any], broken: Broken) -> None:
+        """Row by row: a gone target falls back to its tween, a raising write is broken.
+        (Rows the C-level loop wrote before it stopped are written again: same value.)"""
         refs, names_, check = self.refs, self.names, self.check
         for i in np.flatnonzero(self.live).tolist():
             obj = refs[i]()
             if obj is None or (check and not obj.alive()):
-                self._fall(i, fell)
-            else:
+                self._take_out(i, fell)
+                continue
+            try:
                 setattr(obj, names_[i], vals[i])
+            except Exception as exc:
+                self._take_out(i, None)
+                broken.append((self.tweens[i], exc))
 
-    def _fall(self, i: int, fell: list[Any]) -> None:
+    def _take_out(self, i: int, fell: list[Any] | None) -> None:
+        """Mask row ``i`` out; its tween falls back to the general path if ``fell`` is given."""
         if self.live[i]:
             self.live[i] = False
             self.nlive -= 1
-            fell.append(self.tweens[i])
+            if fell is not None:
+                fell.append(self.tweens[i])
 
     def drop_left(self) -> None:
         """Mask out rows whose tween left the lean path for another reason (a control)."""
@@ -156,8 +151,9 @@ class LeanRows:
         """A row's tween left the lean path (its ``_fast`` is now False)."""
         self._left = True
 
-    def run(self, now: float) -> list[Any]:
-        """Write every row's value at driver time ``now``; return the tweens that fell."""
+    def run(self, now: float, broken: Broken) -> list[Any]:
+        """Write every row's value at driver time ``now``; return the tweens that fell
+        (and add those whose row raised to ``broken``)."""
         if self._left:
             self._tail = [r for r in self._tail if r[0]._fast]
             for g in self._groups:
@@ -166,27 +162,31 @@ class LeanRows:
         fell: list[Any] = []
         for g in self._groups:
             if g.nlive:
-                g.run(now, fell)
+                g.run(now, fell, broken)
         if self._tail:
-            self._run_tail(now, fell)
+            self._run_tail(now, fell, broken)
         if len(fell) > 1:  # the rows of a tween with several attributes fall together
             fell = list({id(tw): tw for tw in fell}.values())
         return fell
 
-    def _run_tail(self, now: float, fell: list[Any]) -> None:
+    def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> None:
         keep = True
         for tw, ref, name, t_act, dur, a, b, ease, check_alive in self._tail:
             u = now - t_act
             if u < dur:
                 obj = ref()
                 if obj is not None and (not check_alive or obj.alive()):
-                    e = ease(u / dur)
-                    setattr(obj, name, (1.0 - e) * a + e * b)
+                    try:  # (free on 3.11+ when nothing raises)
+                        e = ease(u / dur)
+                        setattr(obj, name, (1.0 - e) * a + e * b)
+                    except Exception as exc:
+                        broken.append((tw, exc))
+                        keep = False
                     continue
             fell.append(tw)
             keep = False
         if not keep:
-            gone = {id(tw) for tw in fell}
+            gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
             self._tail = [r for r in self._tail if id(r[0]) not in gone]
 
     def settle(self) -> None:

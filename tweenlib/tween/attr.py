@@ -11,6 +11,12 @@ values are given and which are read from the target depends on the mode:
 A relative value (``"+=50"``, ``"-=10"``, or any value with ``relative=True``) is added to
 the value read (``"to"``/``"from"``) or to the given start (``"from_to"``).
 
+Checks: a property that cannot be written is refused when the tween is made, and so is a
+number given for a vector attribute (``{"pos": 5.0}`` for a ``Vector2``; ``"+=5"`` offsets
+every component and is fine). The values read when the tween starts must be finite: a
+start (or a relative end) that is NaN or infinite raises ``ValueError`` naming the
+property then, and the tween does not run.
+
 When the target is gone (collected, or ``alive()`` is False) the tween ends silently.
 :class:`Tweener` drives plain float tweens through a lean per-frame path; the tween leaves
 that path (``_leave_fast``) before any control or change, so both give the same values.
@@ -22,12 +28,12 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-from tweenlib._validate import choice, non_negative
+from tweenlib._validate import choice, is_finite_value, non_negative
 from tweenlib.tween._deps import interpolator_for, resolve_ease
 from tweenlib.tween.animation import LOOP_DUST, Animation, Sink
 from tweenlib.tween.props import (
     add_offset,
-    check_path,
+    check_writable,
     get_path,
     make_ref,
     parse_relative,
@@ -45,6 +51,15 @@ MODES = ("to", "from", "from_to")
 
 def _real(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_kind(path: str, current: Any, given: Any) -> None:
+    """Refuse a number given for an attribute holding a vector (a writer would spread it)."""
+    if _real(given) and not _real(current) and hasattr(current, "__len__"):
+        raise TypeError(
+            f"property {path!r} holds a {type(current).__name__} ({current!r}); "
+            f"a number ({given!r}) cannot be its value (give one of the same kind)"
+        )
 
 
 class _Prop:
@@ -171,12 +186,15 @@ class PropTween(Animation):
             )
         out = []
         for path, value in props.items():
-            parts, current = check_path(target, path)
+            parts, current = check_writable(target, path)
             rel, val = parse_relative(value)
             prop = _Prop(path, parts, val, rel or relative)
+            if not prop.rel:
+                _check_kind(path, current, val)
             if self._mode == "from_to":
                 assert start_props is not None
                 prop.given_start = start_props[path]
+                _check_kind(path, current, prop.given_start)
             prop.writer = writer_for(target, parts)
             a, b = self._ends(prop, current)
             interp = self._interp_opt or interpolator_for(a)
@@ -246,7 +264,14 @@ class PropTween(Animation):
         for prop in self._props:
             if prop.interp is None:  # read once: restart and seek keep the values read
                 prop.writer = writer_for(obj, prop.parts)
-                prop.start, prop.end = self._ends(prop, get_path(obj, prop.parts))
+                start, end = self._ends(prop, get_path(obj, prop.parts))
+                for label, v in (("start", start), ("end", end)):
+                    if not is_finite_value(v):
+                        raise ValueError(
+                            f"property {prop.path!r} {label} value must be finite when the "
+                            f"tween starts, got {v!r} (read from the target)"
+                        )
+                prop.start, prop.end = start, end
                 prop.interp = self._interp_opt or interpolator_for(prop.start)
                 if self._interp_opt is None and _real(prop.start) and _real(prop.end):
                     prop.floats = (float(prop.start), float(prop.end))

@@ -9,7 +9,9 @@ Each update, with ``dt`` the frame time on the Tweener's clock times ``time_scal
 
 ``on_arrive`` fires when ``motion.arrived(tolerance)`` becomes true, once per arrival (it
 re-arms when the value leaves the tolerance again). A follow runs until killed, or until
-its target (or the object its goal is read from) is gone.
+its target (or the object its goal is read from) is gone. A goal read as NaN or infinite
+raises ``ValueError`` on that frame before anything is written (in a Tweener: the follow
+is killed and the error raised after the frame, see :class:`Tweener`).
 """
 
 from __future__ import annotations
@@ -17,10 +19,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from tweenlib._validate import non_negative
+from tweenlib._validate import is_finite_value, non_negative
 from tweenlib.tween._clock import Clock, Event
 from tweenlib.tween.props import (
     check_path,
+    check_writable,
     get_path,
     has_alive,
     make_ref,
@@ -83,7 +86,7 @@ class FollowMotion:
         on_arrive: Callable[[], Any] | None,
         tolerance: float,
     ) -> None:
-        self._parts, _ = check_path(target, path)
+        self._parts, _ = check_writable(target, path)
         self._path = path
         self._goal: Any = goal
         self._goal_ref: Callable[[], Any] | None = None
@@ -179,6 +182,12 @@ class FollowMotion:
         if goal is None:
             self.kill()  # the goal's owner is gone
             return 0.0
+        if (
+            self._read_goal
+            and not (goal.__class__ is float and goal - goal == 0.0)  # (finite float: fast)
+            and not is_finite_value(goal)
+        ):
+            raise ValueError(f"follow of {self._path!r}: goal must be finite, got {goal!r}")
         value = self._motion.step(dt, goal)
         if self._writer is not None:
             value = self._writer(value)

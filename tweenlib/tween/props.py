@@ -17,7 +17,9 @@ pygame ``Sprite`` after ``kill()``; duck-typed, pygame is not imported), is *gon
 
 from __future__ import annotations
 
+import dataclasses
 import re
+import types
 import weakref
 from collections.abc import Callable
 from typing import Any
@@ -29,6 +31,7 @@ from tweenlib._validate import suggest
 
 __all__ = [
     "add_offset",
+    "check_writable",
     "get_path",
     "make_ref",
     "parse_relative",
@@ -82,6 +85,48 @@ def check_path(target: Any, path: str) -> tuple[tuple[str, ...], Any]:
                 f"for property {path!r}{hint}"
             ) from None
     return parts, obj
+
+
+def check_writable(target: Any, path: str) -> tuple[tuple[str, ...], Any]:
+    """:func:`check_path`, and ``ValueError`` naming the attribute if it cannot be written
+    (a property without a setter, a frozen dataclass, a namedtuple field, a class attribute
+    of a slotted object), so a tween of it is refused when it is made, not on a frame."""
+    parts, current = check_path(target, path)
+    owner = get_path(target, parts[:-1])
+    if not _writable(owner, parts[-1]):
+        raise ValueError(
+            f"{type(owner).__name__} attribute {parts[-1]!r} cannot be written "
+            f"(read-only) for property {path!r}"
+        )
+    return parts, current
+
+
+_MISSING = object()
+
+
+def _writable(owner: Any, name: str) -> bool:
+    """Whether ``owner.<name> = value`` can succeed, found without calling user code: a
+    property by its setter; a slot or C attribute (a data descriptor) by writing back the
+    value it holds (no user code runs); otherwise by the instance having a ``__dict__``."""
+    cls: Any = type(owner)
+    attr: Any = next((k.__dict__[name] for k in cls.__mro__ if name in k.__dict__), _MISSING)
+    if isinstance(attr, property):
+        return attr.fset is not None
+    setter = getattr(type(attr), "__set__", None)
+    if isinstance(setter, types.FunctionType):
+        return True  # a descriptor written in Python: its own rules, not called here
+    if setter is not None:
+        try:
+            attr.__set__(owner, attr.__get__(owner, cls))  # a slot or C field: no user code
+        except (AttributeError, TypeError):
+            return False
+        return True
+    params = getattr(cls, "__dataclass_params__", None)
+    if dataclasses.is_dataclass(cls) and params is not None and params.frozen:
+        return False
+    if cls.__setattr__ is not object.__setattr__:
+        return True  # a class of its own rules: trust it (its errors surface on a frame)
+    return hasattr(owner, "__dict__")
 
 
 def set_path(obj: Any, parts: tuple[str, ...], value: Any) -> None:

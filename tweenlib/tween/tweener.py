@@ -6,8 +6,14 @@ frames stays exact and adding or pausing one animation does not disturb the othe
 
 Per update: render every running animation to the new time, then fire the callbacks of
 the update in time order. Animations added during an update (by a callback) start on the
-next update; killed ones fire nothing more. Finished and killed animations leave the
-Tweener after the update (a control that lets one play again puts it back).
+next update; killed ones fire nothing more and stop counting in ``len()`` at once.
+Finished and killed animations leave the Tweener after the update (a control that lets
+one play again puts it back). ``update`` called from one of its own callbacks is refused.
+
+Failures are isolated (see :meth:`Tweener.update`): the animation that raised is killed,
+every other one finishes the frame and fires its callbacks, then the error is raised.
+Targets are indexed weakly (``_targets``): an animation whose target was collected is
+killed at the next update, delay or not, and nothing of it stays behind.
 
 Overwrite policy of attribute tweens (``overwrite=``): ``"auto"`` (default) — when a tween
 starts, older running tweens of the same target stop driving the properties it drives (as
@@ -30,12 +36,13 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from tweenlib._validate import non_negative, positive, suggest
-from tweenlib.tween._clock import Clock, Event, fire
+from tweenlib.tween._clock import Clock, Event, fire, raise_all
 from tweenlib.tween._lean import LeanRows
+from tweenlib.tween._targets import COMPACT_MIN, TargetIndex
 from tweenlib.tween.animation import Animation, check_callback, check_dt
 from tweenlib.tween.attr import PropTween
 from tweenlib.tween.following import FollowMotion, _is_attr_goal
-from tweenlib.tween.props import check_path, split_path
+from tweenlib.tween.props import check_path, check_writable, split_path
 
 __all__ = ["OVERWRITE", "Tweener"]
 
@@ -92,16 +99,33 @@ class Tweener:
         self._slow: list[Any] = []  # listed animations/follows off the lean path, in order
         self._rows = LeanRows()  # the lean path (see the module docstring and _lean)
         self._listed: dict[int, Any] = {}
+        self._listed_peak = 0  # (see _tidy: the table is copied down after mass removal)
         self._pending: list[Any] = []  # added during an update: listed after it
         self._updating = False
-        self._by_target: dict[int, list[Any]] = {}
+        self._targets = TargetIndex()
         self._added = 0
         self._unsorted = False  # _slow is kept in the order added; set when that may break
 
     # ------------------------------------------------------------------ state
     def __len__(self) -> int:
-        """Number of animations and follows still running."""
-        return len(self._listed)
+        """Number of animations and follows still running (killed ones never count)."""
+        return sum(1 for anim in self._listed.values() if not anim._killed)
+
+    def stats(self) -> dict[str, int]:
+        """What this Tweener holds, for tests, benchmarks and debugging overlays:
+        ``animations`` listed (killed ones until the next update included), ``lean_rows``
+        (per-property rows of the lean float path), ``targets`` indexed, ``pending``
+        (added during the update under way).
+
+        >>> Tweener().stats()
+        {'animations': 0, 'lean_rows': 0, 'targets': 0, 'pending': 0}
+        """
+        return {
+            "animations": len(self._listed),
+            "lean_rows": len(self._rows),
+            "targets": len(self._targets),
+            "pending": len(self._pending),
+        }
 
     @property
     def time_scale(self) -> float:
@@ -139,29 +163,82 @@ class Tweener:
     def update(self, dt: Any) -> None:
         """Advance everything by ``dt`` seconds (clamped to ``max_dt``, times ``time_scale``).
 
-        ``dt`` must be finite and >= 0; ``dt == 0`` changes nothing.
+        ``dt`` must be finite and >= 0; ``dt == 0`` changes nothing. Animations whose
+        target was collected since the last update are killed first (delayed ones too).
+
+        Failures are isolated: an animation that raises (a write its target refuses, a
+        start value that is not finite, a ``follow`` goal that raises, a callback) is
+        killed, its callbacks still pending in this update are dropped, and every other
+        animation finishes the frame and fires its callbacks in time order. Then the error
+        is raised from here with its own traceback; several errors of one update come as
+        an ``ExceptionGroup`` (Python 3.11+), or on 3.10 as the first with the others
+        chained as its ``__context__``. The next update runs normally.
+
+        Calling ``update`` from one of its own callbacks raises ``RuntimeError`` (that
+        callback fails; see above). Callbacks may add, kill and control animations:
+        additions run from the next update, kills take effect at once.
         """
         dt = check_dt(dt)
+        if self._updating:
+            raise RuntimeError(
+                "Tweener.update() called from inside its own update (from a callback?); "
+                "callbacks may add, kill and control animations, not update the Tweener"
+            )
         if self._max_dt is not None and dt > self._max_dt:
             dt = self._max_dt
+        if self._targets.has_dead:
+            self._drop_dead()
         if dt == 0.0 or self._paused or self._scale == 0.0:
             return
         now = self._clock.advance(dt * self._scale)
         sink: list[Event] = []
+        errors: list[Exception] = []
+
+        def failed(anim: Any, exc: Exception) -> None:
+            errors.append(exc)
+            self._kill_root(anim)
+
         self._updating = True
         order = self._slow
         try:
-            fell = self._rows.run(now)
+            broken: list[tuple[PropTween, Exception]] = []
+            fell = self._rows.run(now, broken)
             for tw in fell:
                 tw._fast = False
+            for tw, exc in broken:
+                failed(tw, exc)
             order = self._in_order(fell)
             for anim in order:  # in the order added: equal-time events keep that order
-                anim._sync(sink)
+                try:
+                    anim._sync(sink)
+                except Exception as exc:  # isolated: the others finish the frame
+                    failed(anim, exc)
             if sink:
-                fire(sink)
-        finally:  # (also when a callback raised: nothing may be left unlisted)
+                fire(sink, failed)
+        finally:  # (also on KeyboardInterrupt: nothing may be left unlisted)
             self._updating = False
             self._tidy(order)
+        if errors:
+            raise_all(errors, "animations raised in one Tweener update")
+
+    @staticmethod
+    def _kill_root(node: Any) -> None:
+        """Kill the animation this Tweener drives that ``node`` is (or is nested in)."""
+        anim: Any = node
+        while getattr(anim, "_parent", None) is not None:
+            anim = anim._parent
+        if not anim._killed:
+            anim.kill()
+
+    def _drop_dead(self) -> None:
+        """Kill the animations of the targets collected since the last update (a nested
+        one is left to its parent: it ends silently when its time comes)."""
+        for node in self._targets.take_dead():
+            root = id(node) in self._listed and self._listed[id(node)] is node
+            if root and not node._killed:
+                node.kill()
+        if not self._updating and (self._paused or self._scale == 0.0):
+            self._tidy(self._slow)  # a frame that does not run still lets them go
 
     def _in_order(self, fell: list[PropTween]) -> list[Any]:
         """The general-path animations, with the tweens that fell off the lean path merged
@@ -192,11 +269,18 @@ class Tweener:
             else:
                 keep.append(anim)
         if self._pending:
-            keep.extend(self._pending)
+            for anim in self._pending:
+                if anim._killed:
+                    self._forget(anim)
+                else:
+                    keep.append(anim)
             self._pending = []
             self._unsorted = True
         self._slow = keep
         self._rows.settle()
+        if self._listed_peak >= COMPACT_MIN and len(self._listed) * 4 < self._listed_peak:
+            self._listed = dict(self._listed)  # dicts keep their size after deletions
+            self._listed_peak = len(self._listed)
 
     # ------------------------------------------------------------------ adding
     def add(self, anim: Animation) -> Animation:
@@ -220,6 +304,7 @@ class Tweener:
         if id(anim) in self._listed:
             return
         self._listed[id(anim)] = anim
+        self._listed_peak = max(self._listed_peak, len(self._listed))
         self._added += 1
         anim._order = self._added  # ties between animations at one instant: order added
         self._register(anim)
@@ -233,8 +318,9 @@ class Tweener:
         kill and overwrite); also called by a Timeline given a child while it runs here."""
         nodes: Iterator[Any] = anim._walk() if isinstance(anim, Animation) else iter((anim,))
         for node in nodes:
-            if _has_target(node):
-                self._by_target.setdefault(id(node._ref()), []).append(node)
+            target = getattr(node, "target", None)
+            if target is not None:
+                self._targets.add(node, target)
                 if isinstance(node, PropTween) and node._hook is None:
                     node._hook = self._auto_overwrite
 
@@ -253,13 +339,7 @@ class Tweener:
         self._listed.pop(id(anim), None)
         nodes: Iterator[Any] = anim._walk() if isinstance(anim, Animation) else iter((anim,))
         for node in nodes:
-            if _has_target(node):
-                key = id(node._ref())
-                group = self._by_target.get(key, [])
-                if node in group:
-                    group.remove(node)
-                if not group:
-                    self._by_target.pop(key, None)
+            self._targets.remove(node)
 
     def _make(
         self,
@@ -333,7 +413,7 @@ class Tweener:
         """
         from tweenlib.motion import make_motion
 
-        _, current = check_path(target, path)
+        _, current = check_writable(target, path)
         tol = non_negative("tolerance", tolerance)
         check_callback("on_arrive", on_arrive)
         motion = make_motion(method, current, **params)
@@ -366,11 +446,7 @@ class Tweener:
     # ------------------------------------------------------------------ finding, killing
     def tweens_of(self, target: Any) -> list[Any]:
         """The running attribute tweens and follows of ``target`` (nested ones included)."""
-        return [
-            node
-            for node in self._by_target.get(id(target), [])
-            if node._ref() is target and not node._killed and not node.done
-        ]
+        return [node for node in self._targets.of(target) if not node._killed and not node.done]
 
     def kill(self, target: Any = None, props: Any = None) -> int:
         """Kill everything (no target), the tweens of ``target``, or only their ``props``
@@ -411,16 +487,14 @@ class Tweener:
     def _auto_overwrite(self, tw: PropTween) -> None:
         """``overwrite="auto"``: ``tw`` starts; older running tweens of its target stop
         driving the properties it drives."""
-        target = tw._ref()
         paths = set(tw.props)
-        for other in list(self._by_target.get(id(target), [])):
+        for other in self._targets.of(tw.target):
             if (
                 other is tw
                 or not isinstance(other, PropTween)
                 or other._killed
                 or not other._started
                 or other._completed
-                or other._ref() is not target
             ):
                 continue
             other._drop_props(paths)
@@ -435,8 +509,3 @@ def _added(anim: Any) -> int:
 
 def _no_overwrite(tw: PropTween) -> None:
     """``overwrite="none"``: starting touches no other tween."""
-
-
-def _has_target(node: Any) -> bool:
-    """Whether ``node`` drives a target's attributes (a tween, a follow, a path follower)."""
-    return isinstance(node, (PropTween, FollowMotion)) or getattr(node, "_has_target", False)
