@@ -153,3 +153,43 @@ def test_timeline_controls() -> None:
     tl.restart()
     tl.update(1.0)
     assert (a.value, b.value) == (1.0, 1.0) and tl.done and log.count("tl") == 2
+
+
+# --- extending a finished timeline (issue 9, item 5) ---------------------------------------
+def test_adding_to_a_finished_timeline_plays_the_new_child() -> None:
+    """A finished timeline given a later child is running again and plays it."""
+    tl = Timeline().add(Tween(0.0, 1.0, 1.0))
+    tl.update(2.0)
+    assert tl.done
+    late = Tween(0.0, 1.0, 1.0)
+    tl.add(late)
+    assert not tl.done and tl.elapsed == 1.0 and tl.total_duration == 2.0
+    tl.update(0.5)
+    assert late.value == 0.5
+    tl.update(1.0)
+    assert tl.done and late.value == 1.0
+
+
+def test_a_call_at_the_end_that_adds_a_child_keeps_the_timeline_in_its_tweener() -> None:
+    """The last Call adds a child: the Tweener keeps the timeline and the child plays."""
+    tweener, tl = Tweener(), Timeline()
+    late = Tween(0.0, 1.0, 1.0)
+    tl.add(Tween(0.0, 1.0, 0.5)).add(Call(lambda: tl.add(late)))
+    tweener.add(tl)
+    tweener.update(0.5)  # reaches the Call: the timeline ends and is extended in one frame
+    assert len(tweener) == 1 and not tl.done
+    tweener.update(0.25)
+    assert late.value == 0.25
+    tweener.update(1.0)
+    assert late.value == 1.0 and tl.done and len(tweener) == 0
+
+
+def test_adding_to_a_timeline_that_ran_backwards_to_its_start_changes_nothing_done() -> None:
+    """A reversed timeline at time 0 is done; a child added later does not revive it."""
+    tl = Timeline().add(Tween(0.0, 1.0, 1.0))
+    tl.update(0.5)
+    tl.reverse()
+    tl.update(1.0)
+    assert tl.done
+    tl.add(Tween(0.0, 1.0, 1.0))
+    assert tl.done

@@ -314,3 +314,72 @@ def test_short_update_path_equals_the_general_path(steps: list[float], delay: fl
         assert quick.update(dt) == general.update(dt)
         assert quick.value == general.value and quick.elapsed == general.elapsed
         assert quick.done == general.done
+
+
+# --- extremes (issue 9) ----------------------------------------------------------------------
+TINY = 5e-324  # the smallest positive float
+BIG = 1e308
+
+
+@pytest.mark.parametrize("duration", [TINY, 1e-320, 1e-300, 1.0])
+@pytest.mark.parametrize("yoyo", [False, True])
+@pytest.mark.parametrize("dt", [0.1, 1.0, 1e300, BIG])
+def test_forever_tweens_of_any_duration_take_any_dt(
+    duration: float, yoyo: bool, dt: float
+) -> None:
+    """Durations down to 5e-324 and dt up to 1e308: a finite value in [0, 1], the one
+    value_at gives for that time."""
+    tw = Tween(0.0, 1.0, duration, repeat=-1, yoyo=yoyo)
+    tw.update(dt)
+    assert 0.0 <= tw.value <= 1.0
+    assert tw.value == tw.value_at(tw.elapsed)
+    assert tw.loop >= 0
+
+
+def test_a_finite_repeat_of_the_smallest_duration_fires_each_loop() -> None:
+    """Three repeats of 5e-324 s in a 1 s update: three on_repeat, then done at the end."""
+    log: list[str] = []
+    tw = Tween(0.0, 1.0, TINY, repeat=3, on_repeat=lambda: log.append("r"))
+    assert tw.update(1.0) == 1.0
+    assert log == ["r"] * 3 and tw.done and tw.value == 1.0
+
+
+def test_a_clock_pushed_past_the_largest_float_is_refused() -> None:
+    """A second update of 1e308 would overflow the clock: ValueError naming dt, no change."""
+    tw = Tween(0.0, 1.0, 1.0, repeat=-1)
+    tw.update(BIG)
+    before = (tw.elapsed, tw.value)
+    with pytest.raises(ValueError, match=r"dt=1e\+308 .*largest float"):
+        tw.update(BIG)
+    assert (tw.elapsed, tw.value) == before
+
+
+@pytest.mark.parametrize(
+    ("make", "match"),
+    [
+        (lambda: Tween(0, 1, 1.0, repeat=10**400), r"repeat must be <= 2\*\*53"),
+        (lambda: Tween(0, 1, BIG, repeat=10), r"total duration .* overflows"),
+        (lambda: Tween(0, 1, BIG, delay=BIG), r"total duration .* overflows"),
+        (lambda: Sequence(Tween(0, 1, BIG), Tween(0, 1, BIG)), r"end past the largest float"),
+    ],
+)
+def test_lengths_past_the_largest_float_are_refused(make: Any, match: str) -> None:
+    """A repeat count or a total duration a float cannot hold raises ValueError."""
+    with pytest.raises(ValueError, match=match):
+        make()
+
+
+def test_many_instant_loops_cost_nothing_without_callbacks() -> None:
+    """A zero-length tween repeated 10**12 times finishes at once (nothing to walk)."""
+    tw = Tween(0.0, 1.0, 0.0, repeat=10**12)
+    tw.update(0.1)
+    assert tw.done and tw.value == 1.0
+
+
+@pytest.mark.parametrize("ease", ["linear", "in_out_cubic", "in_out_sine"])
+def test_values_of_magnitude_1e308_do_not_overflow(ease: str) -> None:
+    """Start -1e308 and end 1e308: every value on the way is finite."""
+    tw = Tween(-BIG, BIG, 1.0, ease)
+    values = tw.value_at(np.linspace(0.0, 1.0, 257))
+    assert np.isfinite(values).all()
+    assert all(math.isfinite(tw.value_at(float(t))) for t in np.linspace(0.0, 1.0, 33))

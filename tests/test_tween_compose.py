@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import pytest
 
@@ -160,3 +161,98 @@ def test_bad_steps_are_refused_and_nothing_is_adopted() -> None:
         Call(5)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="repeat must be >= -1"):
         Sequence(Tween(0, 1, 1), repeat=-3)
+
+
+# --- zero-length children and backward renders (issue 9, item 4) ---------------------------
+def _yoyo_call_count(steps: list[float]) -> int:
+    log: list[int] = []
+    inner = Sequence(Call(lambda: log.append(1)), Wait(1.0))
+    seq = Sequence(Wait(0.5), inner, repeat=2, yoyo=True)
+    for dt in steps:
+        seq.update(dt)
+    return len(log)
+
+
+def test_a_call_at_a_yoyo_turn_fires_on_each_forward_pass_whatever_the_frames() -> None:
+    """Loops 0 and 2 pass the Call forwards: twice, in one update or in 600 frames of 1/60
+    (a frame of the mirrored loop lands exactly on the Call's time)."""
+    assert _yoyo_call_count([10.0]) == _yoyo_call_count([1 / 60] * 600) == 2
+
+
+def test_seeking_back_onto_a_zero_length_tween_shows_its_start_value() -> None:
+    """Arriving backwards at a zero-length step's time is being before it."""
+    snap = Tween(0.0, 1.0, 0.0)
+    seq = Sequence(snap, Wait(1.0))
+    seq.seek(0.5)
+    assert snap.value == 1.0
+    seq.seek(0.25)
+    seq.seek(0.0)
+    assert snap.value == 0.0
+
+
+def test_a_call_reached_again_after_a_backward_seek_onto_it_fires_again() -> None:
+    """Forward over a Call, back exactly onto it, forward again: it fires twice."""
+    log: list[str] = []
+    seq = Sequence(Wait(0.5), Call(lambda: log.append("c")), Wait(0.5))
+    seq.seek(0.75, fire_callbacks=True)
+    seq.seek(0.5, fire_callbacks=True)
+    assert log == ["c"]
+    seq.seek(0.75, fire_callbacks=True)
+    assert log == ["c", "c"]
+
+
+def test_reversing_to_the_start_and_playing_again_calls_a_leading_call_again() -> None:
+    """A Call at time 0 is called on every forward play from the start."""
+    log: list[str] = []
+    seq = Call(lambda: log.append("c")) + Tween(0.0, 1.0, 1.0)
+    seq.update(0.5)
+    seq.reverse()
+    seq.update(1.0)
+    assert seq.done
+    seq.reverse()
+    seq.update(0.25)
+    assert log == ["c", "c"]
+
+
+# --- bounded work per update (issue 9, item 6) ----------------------------------------------
+def _counted(log: list[str], name: str) -> Any:
+    return lambda: log.append(name)
+
+
+@pytest.mark.parametrize("dt", [1e9, 1e300])
+def test_forever_composites_cap_the_callbacks_of_one_update(dt: float) -> None:
+    """A forever sequence with a Call per loop records at most MAX_REPEATS_PER_UPDATE
+    callbacks in one huge update, then lands on the exact phase."""
+    from tweenlib.tween import MAX_REPEATS_PER_UPDATE
+
+    log: list[str] = []
+    a = Tween(0.0, 1.0, 0.5)
+    seq = Sequence(Call(_counted(log, "c")), a, Wait(0.5), repeat=-1, on_repeat=_counted(log, "r"))
+    seq.update(dt)
+    assert 0 < len(log) <= MAX_REPEATS_PER_UPDATE + 2
+    assert a.value == a.value_at(min(math.fmod(dt, 1.0), 0.5))
+
+
+def test_a_huge_finite_inner_repeat_inside_a_forever_parent_is_bounded_per_update() -> None:
+    """Inner 10**5 loops with on_repeat in a forever parent: one huge update records about
+    the callbacks of one parent loop (not 10**5 × MAX_REPEATS_PER_UPDATE)."""
+    log: list[str] = []
+    inner = Tween(0.0, 1.0, 2**-17, repeat=10**5 - 1, on_repeat=_counted(log, "r"))
+    par = Parallel(inner, Wait(2.0), repeat=-1)
+    par.update(1e9 + 1.5)
+    assert 10**5 - 1 <= len(log) <= 3 * 10**5
+    assert inner.value == 1.0  # 1.5 s into the parent's loop: the inner has finished
+
+
+def test_finite_repeats_without_callbacks_do_not_walk_each_loop() -> None:
+    """A billion silent loops in one update: the work is the callbacks (none), not dt."""
+    a = Tween(0.0, 1.0, 1.0)
+    seq = Sequence(a, repeat=10**9, yoyo=True)
+    seq.update(1e9 - 0.25)  # loop 999_999_999 is mirrored (odd): 0.75 into it
+    assert a.value == 0.25
+
+
+def test_a_forever_child_cannot_sit_inside_a_repeating_parent() -> None:
+    """A forever child makes its parent endless, so the parent cannot also repeat."""
+    with pytest.raises(ValueError, match="repeat must be 0 for an endless cycle"):
+        Sequence(Wait(1.0), Tween(0, 1, 1.0, repeat=-1), repeat=-1)

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
+from fractions import Fraction
 from typing import Any, ClassVar
 
 import numpy as np
@@ -69,12 +70,22 @@ def check_dt(dt: Any) -> float:
 
 
 def check_repeat(repeat: Any) -> int:
-    """``repeat`` as an int >= -1 (-1 repeats forever)."""
+    """``repeat`` as an int in [-1, 2**53] (-1 repeats forever; a float counts plays exactly
+    up to 2**53)."""
     if isinstance(repeat, bool) or not isinstance(repeat, int):
         raise TypeError(f"repeat must be an int (-1 for forever), got {repeat!r}")
     if repeat < -1:
         raise ValueError(f"repeat must be >= -1 (-1 for forever), got {repeat!r}")
+    if repeat > 2**53:
+        raise ValueError(f"repeat must be <= 2**53 (-1 for forever), got {repeat!r}")
     return repeat
+
+
+def _times(k: int, c: float) -> float:
+    """``k × c`` rounded once, also for a loop count ``k`` too large for a float."""
+    if k < 2**53:
+        return k * c if k else 0.0  # (k = 0 of an endless cycle is 0, not 0 × inf)
+    return float(Fraction(k) * Fraction(c))
 
 
 def check_callback(name: str, fn: Any) -> Callback:
@@ -174,11 +185,24 @@ class Animation:
             )
         if cycle == math.inf and self._repeat != 0:
             raise ValueError(f"repeat must be 0 for an endless cycle, got repeat={self._repeat}")
+        self._plays, self._active, self._total = self._lengths(cycle)
         self._cycle = cycle
-        self._plays = math.inf if self._repeat == -1 else float(self._repeat + 1)
         self._last = max(self._repeat, 0)  # index of the final loop (finite plays)
-        self._active = math.inf if self._repeat == -1 else (self._repeat + 1) * cycle
-        self._total = self._delay + self._active
+
+    def _lengths(self, cycle: float) -> tuple[float, float, float]:
+        """``(plays, active, total)`` for a loop of ``cycle``; refuses a total that
+        overflows (it would never be reached)."""
+        if self._repeat == -1:
+            return math.inf, math.inf, math.inf
+        plays = float(self._repeat + 1)
+        active = plays * cycle
+        total = self._delay + active
+        if total == math.inf and cycle < math.inf:
+            raise ValueError(
+                "total duration delay + (repeat + 1) × duration overflows: "
+                f"{self._delay!r} + {self._repeat + 1} × {cycle!r}"
+            )
+        return plays, active, total
 
     # ------------------------------------------------------------------ public state
     @property
@@ -287,12 +311,24 @@ class Animation:
             return 0.0
         if self._repeat == -1 and self._cycle == 0.0:
             self._check_runnable()  # raises: a forever timeline left empty
+        self._check_room(dt, step)
         self._clock.advance(step)
         sink: list[Event] = []
         left = self._sync(sink)
         if sink:
             fire(sink)
         return left
+
+    def _check_room(self, dt: Any, step: float) -> None:
+        """Refuse a step that takes the clock, or an endless local time, past the largest
+        float: there the time stops meaning anything (inf − inf is NaN)."""
+        ahead = self._clock.now + step
+        if ahead == math.inf or (
+            self._total == math.inf and self._base + self._rate * (ahead - self._t0) == math.inf
+        ):
+            raise ValueError(
+                f"dt={dt!r} takes the clock past the largest float (it is at {self._clock.now!r})"
+            )
 
     def _check_runnable(self) -> None:
         """Refuse to run a repeat-forever animation whose cycle is (still) zero."""
@@ -355,18 +391,15 @@ class Animation:
                 return  # its target is gone: it ends silently
             self._emit(self._on_start, d, sink, k0, ks)
         completing = b >= self._total and not self._completed
-        if self._cycle == 0.0:
-            if completing:
-                for k in range(self._last + 1):  # every play is instantaneous
-                    if k:
-                        self._emit(self._on_repeat, d, sink, k0, ks)
-                        self._enter_loop(k, True, False)
-                    self._span(k, 0.0, 0.0, True, sink, k0, ks)
-        elif self._on_repeat is not None or self._COMPOSITE:
+        if not (self._on_repeat is not None or self._COMPOSITE):
+            pass  # a leaf without on_repeat has nothing to do per loop: its value is b's
+        elif self._cycle == 0.0:
+            if completing:  # every play is instantaneous
+                self._loops(0, 0.0, self._last, 0.0, True, sink, k0, ks)
+        else:
             ka, ra = self._phase(a - d if a > d else 0.0)
             kb, rb = self._phase(b - d)
             self._loops(ka, ra, kb, rb, True, sink, k0, ks)
-        # (a leaf without on_repeat has nothing to do per loop: its value depends on b only)
         if a != b or completing:
             self._settle(b, sink)
             if self._killed:
@@ -380,29 +413,27 @@ class Animation:
             self._emit(self._on_complete, self._total, sink, k0, ks)
 
     def _backward(self, a: float, b: float, sink: Sink, k0: float, ks: float) -> None:
-        # b < 0 means "gone back to before this animation's start" (a parent's time fell
-        # below its offset): for a zero-length step that differs from being at its time.
+        # Arriving backwards at b is being just before what happens at b (module docstring):
+        # on_complete at b == total and on_start at b == delay are taken back.
         d = self._delay
-        if b < self._total:
-            self._completed = False
+        self._completed = False
         if a > d or (a == d and self._started):  # there is something to take back
-            ub = b - d  # negative: before the first loop, passed on to the children
-            if self._cycle == 0.0:
-                for k in range(self._last, -1, -1):
-                    if k < self._last:
-                        self._emit(self._on_repeat, d, sink, k0, ks)
-                        self._enter_loop(k, False, False)
-                    self._span(k, 0.0, min(ub, 0.0) if k == 0 else 0.0, False, sink, k0, ks)
-            elif self._on_repeat is not None or self._COMPOSITE:
+            if not (self._on_repeat is not None or self._COMPOSITE):
+                pass
+            elif self._cycle == 0.0:
+                self._loops(self._last, 0.0, 0, 0.0, False, sink, k0, ks)
+            else:
                 ka, ra = self._phase(min(a - d, self._active))
-                kb, rb = self._phase(ub) if ub > 0.0 else (0, ub)
+                kb, rb = self._phase(b - d) if b > d else (0, 0.0)
                 self._loops(ka, ra, kb, rb, False, sink, k0, ks)
-            if a != b:
-                self._settle(b, sink)
+            if a != b or self._active == 0.0:
+                # At its own time a zero-length animation shows its end once reached and,
+                # taken back, its start: the value of the instant before.
+                self._settle(b if self._active > 0.0 else math.nextafter(d, -math.inf), sink)
                 if self._killed:
                     return
                 self._emit(self._on_update, b, sink, k0, ks)
-        if b < d or (b == d and self._active > 0.0):
+        if b <= d:
             self._started = False  # playing forward again will start it again
 
     def _loops(
@@ -412,23 +443,26 @@ class Animation:
         if ka == kb:
             self._span(ka, ra, rb, fwd, sink, k0, ks)
             return
-        c, d = self._cycle, self._delay
+        n0 = len(sink) if sink is not None else 0
+        c = self._cycle
         edge_out, edge_in, step = (c, 0.0, 1) if fwd else (0.0, c, -1)
         self._span(ka, ra, edge_out, fwd, sink, k0, ks)
-        crossings = abs(kb - ka)
-        if sink is None or not (self._on_repeat is not None or self._has_children()):
-            walk = 0  # nothing to fire or render per loop: jump straight to the end phase
-        elif self._repeat == -1:
-            walk = min(crossings, MAX_REPEATS_PER_UPDATE)
-        else:
-            walk = crossings
         k = ka
-        for _ in range(walk):
-            self._emit(self._on_repeat, d + (k + 1 if fwd else k) * c, sink, k0, ks)
-            k += step
-            self._enter_loop(k, fwd, False)
-            self._span(k, edge_in, rb if k == kb else edge_out, fwd, sink, k0, ks)
-        if k != kb:
+        if sink is not None and (self._on_repeat is not None or self._has_children()):
+            # Loop by loop while loops record callbacks: two silent loops in a row (one of
+            # each parity for a yoyo) mean every later one is silent too. A repeat-forever
+            # animation also stops at the cap (module docstring).
+            cap = MAX_REPEATS_PER_UPDATE if self._repeat == -1 else math.inf
+            walked = quiet = 0
+            while k != kb and quiet < 2 and walked < cap and len(sink) - n0 < cap:
+                n = len(sink)
+                self._emit(self._on_repeat, self._loop_start(k + 1 if fwd else k), sink, k0, ks)
+                k += step
+                self._enter_loop(k, fwd, False)
+                self._span(k, edge_in, rb if k == kb else edge_out, fwd, sink, k0, ks)
+                walked += 1
+                quiet = quiet + 1 if len(sink) == n else 0
+        if k != kb:  # nothing more to fire on the way: jump to the end phase
             self._enter_loop(kb, fwd, True)
             self._span(kb, edge_in, rb, fwd, sink, k0, ks)
 
@@ -442,13 +476,18 @@ class Animation:
         if c == math.inf or u < c - LOOP_DUST * c:  # (the first loop: no remainder needed)
             return 0, u
         r = math.fmod(u, c)  # exact: u − k·c for the integer k below
-        k = int((u - r) / c + 0.5)  # (u − r) / c is an integer up to rounding
+        q = (u - r) / c  # an integer up to rounding, while it is below 2**50
+        k = int(q + 0.5) if q < 2**50 else int((Fraction(u) - Fraction(r)) / Fraction(c))
         if c - r <= LOOP_DUST * c:  # float dust at the loop end: the next loop has begun
             k += 1
             r = 0.0
             if self._repeat != -1 and k > self._last:
                 return self._last, c
         return k, r
+
+    def _loop_start(self, k: int) -> float:
+        """Local time at which loop ``k`` starts."""
+        return self._delay + _times(k, self._cycle)
 
     def _cycle_time(self, t: float) -> float:
         """Fraction of the current loop at local time ``t``, mirrored on yoyo odd loops."""

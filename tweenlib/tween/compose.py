@@ -57,7 +57,13 @@ class Composite(Animation):
 
     @staticmethod
     def _cycle_of(kids: list[Animation], offsets: list[float]) -> float:
-        return max((o + k._total for o, k in zip(offsets, kids, strict=True)), default=0.0)
+        """The loop length, ``max(oᵢ + totalᵢ)``; refuses one that overflows."""
+        cycle = max((o + k._total for o, k in zip(offsets, kids, strict=True)), default=0.0)
+        if cycle == math.inf and all(k._total < math.inf for k in kids):
+            raise ValueError(
+                f"the steps end past the largest float (offsets up to {max(offsets)!r})"
+            )
+        return cycle
 
     def _relayout(self) -> None:
         """Recompute offsets and cycle after a child changed length; tell the parent."""
@@ -83,7 +89,7 @@ class Composite(Animation):
     def _span(
         self, k: int, r_from: float, r_to: float, fwd: bool, sink: Sink, k0: float, ks: float
     ) -> None:
-        start = self._delay + k * self._cycle
+        start = self._loop_start(k)
         if self._yoyo and k % 2 == 1:  # a mirrored loop: cycle-local time runs c − r
             c = self._cycle
             self._render_kids(c - r_from, c - r_to, not fwd, sink, k0 + ks * (start + c), -ks)
@@ -102,9 +108,7 @@ class Composite(Animation):
                 continue  # not reached yet, or wholly behind this span
             total = kid._total
             a = min(max(s_from - o, 0.0), total)
-            b = min(s_to - o, total)
-            if b < 0.0 and fwd:
-                b = 0.0  # (going back, a negative b tells the kid it is now before its start)
+            b = min(max(s_to - o, 0.0), total)
             kid._render(a, b, fwd, sink, k0 + ks * o, ks)
 
     def _enter_loop(self, k: int, fwd: bool, jumped: bool) -> None:
@@ -122,7 +126,7 @@ class Composite(Animation):
         else:
             for kid in reversed(self._kids):
                 if not kid._killed:
-                    kid._render(kid._time, -1.0, False, None, 0.0, -1.0)  # before its start
+                    kid._render(kid._time, 0.0, False, None, 0.0, -1.0)  # before its start
 
 
 class Sequence(Composite):
@@ -167,7 +171,7 @@ class Sequence(Composite):
     def _layout(self, kids: list[Animation]) -> list[float]:
         offsets, at = [], 0.0
         for i, kid in enumerate(kids):
-            if at == math.inf:
+            if i and kids[i - 1]._total == math.inf:
                 raise ValueError(
                     f"Sequence step {i - 1} repeats forever, so step {i} would never start"
                 )

@@ -81,21 +81,31 @@ class Timeline(Composite):
         start = self._position(at)
         i = bisect.bisect_right(self._offsets, start)
         offsets = [*self._offsets[:i], start, *self._offsets[i:]]
-        cycle = max(self._cycle_of(self._kids, self._offsets), start + kid._total)
+        cycle = self._cycle_of([*self._kids, kid], [*self._offsets, start])
         if self._repeat == -1 and cycle == 0.0:
             pass  # checked when it runs: an empty-so-far forever timeline is still being built
         elif cycle == float("inf") and self._repeat != 0:
             raise ValueError(
                 f"Timeline with repeat={self._repeat} cannot hold an endless {anim!r}"
             )
+        else:
+            self._lengths(cycle)  # (refuses a total that overflows, before any change)
         self._kids.insert(i, kid)
         self._offsets = offsets
         kid._parent = self
         self._prev = (start, start + kid._total)
         self._relayout()
         root: Animation = self
-        while root._parent is not None:
+        while True:  # this timeline and its parents end later now: they have not completed
+            if root._time < root._total:
+                root._completed = False
+            if root._parent is None:
+                break
             root = root._parent
+        if root._finished and not root._reversed and root._time < root._total:
+            root._rebase()  # it plays on from where it stopped, not from where its clock is
+            root._finished = False
+            root._revive()
         if root._driver is not None:  # running in a Tweener: it should know the new tweens
             root._driver._register(kid)
         return self

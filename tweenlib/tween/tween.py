@@ -188,6 +188,7 @@ class Tween(Animation):
             and not (self._finished or self._killed)
             and self._parent is None
             and self._driver is None
+            and self._clock.now + dt < math.inf
         ):
             t = self._base + (self._clock.advance(dt) - self._t0)
             u, c = t - self._delay, self._cycle
