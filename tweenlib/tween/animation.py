@@ -8,8 +8,9 @@ Its state at ``t`` is a function of ``t`` alone, never of how ``t`` was reached.
 and the time ``r`` into it come from one exact remainder, ``r = fmod(t − delay, cycle)``
 (``fmod`` is exact in IEEE arithmetic), so the phase after an hour of 1/60 s frames is the
 phase of the exact time. A remainder within ``1e-9 × cycle`` of the loop end is float dust
-and counts as the start of the next loop (DESIGN.md: only dust is clamped). With ``yoyo``
-the odd loops run mirrored in time, ``r → cycle − r``.
+and counts as the start of the next loop (only dust is clamped: docs/architecture.md, Time).
+With ``yoyo`` the odd loops run mirrored in time, ``r → cycle − r``. Loop counts past 2**50
+are found in exact rational arithmetic, so a 5e-324 s loop after 1e308 s has its parity.
 
 Moving from ``a`` to ``b`` (*rendering*) walks the loop boundaries between them in order,
 so a huge step fires each crossed callback once, in time order. Callbacks are collected as
@@ -20,15 +21,36 @@ moved the animation, so its count follows the number of updates.
 
 Callback rules (forward play): ``on_start`` when the delay ends (``t`` reaches ``delay``),
 ``on_repeat`` at each loop boundary, ``on_update`` once per update that moved the
-animation, ``on_complete`` when ``t`` reaches ``total``. Backward play (``reverse()`` or a
-mirrored loop of a yoyo parent) fires ``on_repeat`` and ``on_update``; going back past the
-delay re-arms ``on_start``. A root animation playing reversed fires ``on_complete`` when
-it reaches ``t = 0``. Callbacks take no arguments.
+animation, ``on_complete`` when ``t`` reaches ``total``; a ``Call`` or zero-length tween
+when its time is reached. Backward play (``reverse()``, a backward ``seek`` or a mirrored
+loop of a yoyo parent) fires ``on_repeat`` and ``on_update`` only. A root animation playing
+reversed fires ``on_complete`` when it reaches ``t = 0``. Callbacks take no arguments.
 
-A repeat-forever animation crossing more than :data:`MAX_REPEATS_PER_UPDATE` loops in one
-update (a stall of hours) fires ``on_repeat`` for the first that many loops only and jumps
-to the exact phase of the end time: it returns promptly and stays exact. Finite repeats
-always fire every loop.
+What "reached" and "crossed" mean, exactly, for a move from ``a`` to ``b``:
+
+* Instants (``on_start`` at the delay, ``on_complete`` at the end, a ``Call`` or
+  zero-length step at its time) are state: a forward move to ``b`` has done every instant
+  up to and including ``b``; a backward move to ``b`` has taken back every instant from
+  ``b`` on, ``b`` included (arriving backwards at a time is being just before it). So
+  forwards over a ``Call``, back exactly onto it and forwards again calls it twice, and
+  ``seek(0)`` after playing is as good as new. A zero-length tween shows its end value
+  once reached and its start value once taken back.
+* Loop boundaries are not state: the boundary time belongs to the later loop. A forward
+  move crosses a boundary ``τ`` when ``a < τ <= b``, a backward one when ``b < τ <= a``;
+  each crossing fires ``on_repeat`` once. Back exactly onto a boundary and forwards again
+  crosses none.
+
+Work per update: loops are walked one by one only while they record callbacks; two silent
+loops in a row (one of each parity) mean the rest are silent, and the render jumps to the
+end phase. A repeat-forever animation also stops walking after
+:data:`MAX_REPEATS_PER_UPDATE` loops, or once its walk has recorded that many callbacks
+(its own and its children's), and jumps to the exact phase of the end time: a stall of
+hours returns promptly and stays exact. The cap applies to each repeat-forever animation
+in each update; a finite repeat inside it fires all its loops within each walked loop of
+the parent (they are that loop's work). Finite repeats fire every loop.
+
+Lengths a float cannot hold are refused when built: ``repeat`` above 2**53, a total
+duration that overflows; so is an update that takes a clock past the largest float.
 
 The root of a tree of animations owns a clock (its own, or a :class:`Tweener`'s); nested
 animations are driven by their parent and take their controls from it.

@@ -3,9 +3,9 @@
 At local time ``t`` (see :mod:`tweenlib.tween.animation` for loops, yoyo and callbacks) the
 value is ``interpolate(start, end, ease(p))`` with ``p`` the fraction of the current loop.
 The ends are exact by construction, not by arithmetic: ``p = 0`` gives ``start`` itself and
-``p = 1`` gives ``end`` itself (DESIGN.md: a finished tween never computes
-``start + delta × 1``), so a finished tween holds exactly ``end`` (a yoyo with an even
-number of plays, exactly ``start``).
+``p = 1`` gives ``end`` itself (a finished tween never computes ``start + delta × 1``),
+so a finished tween holds exactly ``end`` (a yoyo with an even number of plays, exactly
+``start``).
 """
 
 from __future__ import annotations
