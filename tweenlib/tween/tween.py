@@ -3,9 +3,9 @@
 At local time ``t`` (see :mod:`tweenlib.tween.animation` for loops, yoyo and callbacks) the
 value is ``interpolate(start, end, ease(p))`` with ``p`` the fraction of the current loop.
 The ends are exact by construction, not by arithmetic: ``p = 0`` gives ``start`` itself and
-``p = 1`` gives ``end`` itself (DESIGN.md: a finished tween never computes
-``start + delta × 1``), so a finished tween holds exactly ``end`` (a yoyo with an even
-number of plays, exactly ``start``).
+``p = 1`` gives ``end`` itself (a finished tween never computes ``start + delta × 1``),
+so a finished tween holds exactly ``end`` (a yoyo with an even number of plays, exactly
+``start``).
 """
 
 from __future__ import annotations
@@ -188,6 +188,7 @@ class Tween(Animation):
             and not (self._finished or self._killed)
             and self._parent is None
             and self._driver is None
+            and self._clock.now + dt < math.inf
         ):
             t = self._base + (self._clock.advance(dt) - self._t0)
             u, c = t - self._delay, self._cycle
