@@ -305,7 +305,7 @@ def test_single_adds_are_staged_in_order():
     assert batch.positions[:, 0].tolist() == [1.5, 0.5, 1.0, 1.5, 3.0]
     with pytest.raises(ValueError, match=r"row 0, column 'start': must be in \[0, length 8"):
         batch.add(1.0, start=9.0)
-    with pytest.raises(TypeError, match=r"column 'speed' must be numbers, got '1'"):
+    with pytest.raises(TypeError, match=r"column 'speed' must be real numbers .*got '1'"):
         batch.add("1")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match=r"row 0, column 'mode': .* did you mean 'pingpong'"):
         batch.add(1.0, mode="pingpnog")
@@ -433,7 +433,7 @@ def test_bad_rows_leave_the_batch_unchanged():
         assert _snapshot(batch) == before
     with pytest.raises(TypeError, match=r"column 'path' must be integers"):
         batch.add_many([1.0], path=[0.5])
-    with pytest.raises(TypeError, match=r"column 'start' must be numbers"):
+    with pytest.raises(TypeError, match=r"column 'start' must be real numbers"):
         batch.add_many([1.0], start=["x"])
     assert _snapshot(batch) == before
 

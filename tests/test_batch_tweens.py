@@ -259,7 +259,7 @@ def _check_layout(batch: TweenBatch) -> None:
         assert rows.hi[g] >= rows.lo[g] and (g == 0 or rows.lo[g] == rows.hi[g - 1])
         for i in range(rows.lo[g], rows.hi[g]):
             assert batch._rows.cols[-1, i] == easing.names().index(_name(group.ease))
-    assert (rows.pos[rows.ids[: rows.n]] == np.arange(rows.n)).all()
+    assert (batch.index_of(batch.ids) == np.arange(rows.n)).all()
 
 
 def _name(ease: Any) -> str:
@@ -393,7 +393,9 @@ def test_bad_rows_name_row_and_column() -> None:
         batch.add((1.0, 2.0, 3.0), (0, 0), 1.0)
     with pytest.raises(ValueError, match=r"end\[0\] must be finite, got inf"):
         batch.add((0, 0), (math.inf, 0), 1.0)
-    with pytest.raises(TypeError, match=r"start must be numbers, not bools"):
+    with pytest.raises(
+        TypeError, match=r"start must be real numbers \(ints or floats\), got bools"
+    ):
         batch.add((True, False), (0, 0), 1.0)
     with pytest.raises(ValueError, match=r"start\[1\] must be finite, got nan"):
         batch.add(np.array([0.0, np.nan]), (0, 0), 1.0)  # (the array path of one row)

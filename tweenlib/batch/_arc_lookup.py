@@ -26,6 +26,15 @@ array of distances, in one of two ways:
   where cells crowd.
 
 Both give the path's exact end parameters at ``s = 0`` and ``s = length``.
+
+A table's ``tol`` has a floor (:func:`min_tol`): a point of the path is only known to a few
+ulps of its coordinates, ``eps·scale`` (``scale`` the largest coordinate magnitude), and a
+parameter to a few ulps of its range, which moves the point about ``eps·length``; a
+position error below ``(scale + length)·eps`` is rounding, which halving cannot remove. So
+``tol`` must be at least ``TOL_FLOOR·eps·(scale + length)/length`` (``TOL_FLOOR`` = 256:
+the probes compare against ``tol/4`` and an error is a difference of two rounded points,
+each a few operations deep), else the table would halve its cells until memory ran out.
+As a second guard, a table past ``MAX_CELLS`` cells is refused.
 """
 
 from __future__ import annotations
@@ -38,7 +47,7 @@ import numpy.typing as npt
 from tweenlib._follow_core import knot_distances
 from tweenlib.typing import FloatArray
 
-__all__ = ["INVERSIONS", "ArcLookup"]
+__all__ = ["INVERSIONS", "MAX_CELLS", "TOL_FLOOR", "ArcLookup", "min_tol"]
 
 IntArray = npt.NDArray[np.intp]
 
@@ -54,6 +63,22 @@ PROBES = np.array([0.25, 0.5, 0.75])
 GRID_PER_CELL = 4
 #: Fritsch–Carlson bound on a node slope, in units of the cell's secant.
 MAX_SLOPE = 3.0
+#: ``tol`` is at least this many eps of ``(scale + length)/length`` (module docstring).
+TOL_FLOOR = 256.0
+#: The most cells a table may have (about 100 MB of coefficients and grid).
+MAX_CELLS = 1 << 21
+
+
+def min_tol(path: Any, length: float) -> float:
+    """The smallest table ``tol`` float64 resolves on ``path``:
+    ``TOL_FLOOR·eps·(scale + length)/length``, ``scale`` the largest coordinate magnitude
+    (sampled at 16 points a segment and the ends)."""
+    n = int(getattr(path, "n_segments", 1))
+    t_end = float(path.t_at_distance(length))
+    pts = np.asarray(path.evaluate(np.linspace(0.0, t_end, 16 * n + 1)), dtype=np.float64)
+    scale = float(np.abs(pts).max(initial=0.0))
+    eps = float(np.finfo(np.float64).eps)
+    return TOL_FLOOR * eps * (scale + length) / length
 
 
 class ArcLookup:
@@ -78,6 +103,12 @@ class ArcLookup:
         self.cells = 0
         self.error = 0.0  # the largest probed position error kept, relative to length
         if method == "table":
+            floor = min_tol(path, L)
+            if not tol >= floor:
+                raise ValueError(
+                    f"tol = {tol!r} is below what float64 resolves on this path: the "
+                    f"smallest accepted is {floor!r} (256·eps·(scale + length)/length)"
+                )
             self._knots = np.array(knot_distances(path, n, L))
             self._build()
 
@@ -104,6 +135,11 @@ class ArcLookup:
             if not bad.any():
                 break
             split = cells[bad]  # each gets its middle as a node; its halves are checked next
+            if nodes_s.size + split.size > MAX_CELLS:
+                raise ValueError(
+                    f"the arc-length table of this path would need over {MAX_CELLS} cells "
+                    f"for tol={self.tol!r}; use a larger tol or inversion='exact'"
+                )
             nodes_s = np.insert(nodes_s, split + 1, s_mid[bad])
             nodes_t = np.insert(nodes_t, split + 1, t_mid[bad])
             fresh = np.zeros(nodes_s.size - 1, dtype=bool)

@@ -27,19 +27,29 @@ __all__ = ["LOOP_DUST", "end_margin", "locate", "loop_origin", "loop_threshold",
            "two_product"]  # fmt: skip
 
 _SPLIT = 134217729.0  # 2**27 + 1: Veltkamp's splitter for 53-bit doubles
+_SPLIT_LIMIT = 2.0**995  # above this, _SPLIT·a may overflow: the split is done scaled down
+_DOWN, _UP = 2.0**-28, 2.0**28
 _SMALL_K = 2.0**26  # loop indices below this have 26 bits: k·c_hi and k·c_lo are exact
 
 
 def split(a: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Veltkamp's split ``a = hi + lo`` into halves of at most 26 significant bits each.
 
-    >>> hi, lo = split(np.array([0.1]))
-    >>> bool(hi[0] + lo[0] == 0.1)
+    >>> hi, lo = split(np.array([0.1, 1e308]))
+    >>> (hi + lo).tolist() == [0.1, 1e308]
     True
     """
-    t = _SPLIT * a
-    hi = t - (t - a)
-    return hi, a - hi
+    big = np.abs(a) > _SPLIT_LIMIT
+    if not big.any():
+        t = _SPLIT * a
+        hi = t - (t - a)
+        return hi, a - hi
+    # _SPLIT·a would overflow: split a·2⁻²⁸ and scale both halves back (powers of 2: exact)
+    s = np.where(big, a * _DOWN, a)
+    t = _SPLIT * s
+    hi = t - (t - s)
+    lo = s - hi
+    return np.where(big, hi * _UP, hi), np.where(big, lo * _UP, lo)
 
 
 def two_product(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -96,7 +106,8 @@ def locate(
     ([2.0, 0.0], [0.5, 0.25], [False, False])
     """
     r = np.fmod(u, safe)
-    k = np.rint((u - r) / safe)  # an integer up to rounding
+    with np.errstate(over="ignore"):  # more loops than floats reach: k = inf (see _relocate)
+        k = np.rint((u - r) / safe)  # an integer up to rounding
     at_end = c - r <= dust  # loop-end dust: the next loop has begun
     k += at_end
     r[at_end] = 0.0

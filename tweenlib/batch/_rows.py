@@ -15,6 +15,13 @@ shifts them left. A group shifted by ``d`` moves at most ``d`` rows (its first `
 its far end, or all of it when it is shorter): O(groups × m) row moves, never O(n), and the
 order of rows inside a group is not kept (nothing depends on it). Capacity doubles when
 full (amortised growth; nothing is reallocated per frame).
+
+Ids come from a counter and are never reused, so an id a user holds names its row for as
+long as the row lives and nothing after. The id → row index (:class:`IdIndex`) holds the
+live ids only, sorted: ids are issued in increasing order, so new ones are appended; a
+removed id is marked dead and the dead are compacted away once they outnumber the live
+(amortised O(1) a removal). Its size stays within about twice the live rows, however many
+rows were ever added.
 """
 
 from __future__ import annotations
@@ -25,9 +32,88 @@ import numpy as np
 
 from tweenlib.typing import FloatArray
 
-__all__ = ["Rows"]
+__all__ = ["IdIndex", "Rows"]
 
 IntArray = np.ndarray[Any, np.dtype[np.int64]]
+
+
+class IdIndex:
+    """Sorted live ids and their row positions, looked up by binary search.
+
+    >>> index = IdIndex()
+    >>> index.append(np.array([3, 5, 9]), np.array([0, 1, 2]))
+    >>> index.drop(np.array([5]))
+    >>> index.find(np.array([9, 5, 4])).tolist()
+    [2, -1, -1]
+    """
+
+    def __init__(self) -> None:
+        self._keys: IntArray = np.zeros(8, dtype=np.int64)
+        self._where: IntArray = np.full(8, -1, dtype=np.int64)
+        self._used = 0  # entries in use, live or dead
+        self._dead = 0
+
+    @property
+    def size(self) -> int:
+        """Entries allocated (live ids, dead ones not yet compacted, and free room)."""
+        return int(self._keys.size)
+
+    def _slots(self, ids: IntArray) -> tuple[IntArray, np.ndarray[Any, np.dtype[np.bool_]]]:
+        keys = self._keys[: self._used]
+        j = np.searchsorted(keys, ids)
+        hit = j < self._used
+        hit[hit] = keys[j[hit]] == ids[hit]
+        return j, hit
+
+    def find(self, ids: IntArray) -> IntArray:
+        """The row of each id, -1 for an id that is not live."""
+        j, hit = self._slots(ids)
+        out = np.full(ids.shape, -1, dtype=np.int64)
+        out[hit] = self._where[j[hit]]
+        return out
+
+    def find_one(self, row_id: int) -> int:
+        """The row of one id, -1 if it is not live (no array made)."""
+        j = int(np.searchsorted(self._keys[: self._used], row_id))
+        if j < self._used and int(self._keys[j]) == row_id:
+            return int(self._where[j])
+        return -1
+
+    def set(self, ids: IntArray, rows: IntArray) -> None:
+        """Point live ``ids`` at new rows (after a move)."""
+        j, hit = self._slots(ids)
+        self._where[j[hit]] = rows[hit]
+
+    def append(self, ids: IntArray, rows: IntArray) -> None:
+        """Add new ids (each larger than every id held: the counter only grows)."""
+        order = np.argsort(ids)
+        m = int(ids.size)
+        if self._used + m > self._keys.size:
+            self._compact(self._used + m)
+        at = slice(self._used, self._used + m)
+        self._keys[at], self._where[at] = ids[order], rows[order]
+        self._used += m
+
+    def drop(self, ids: IntArray) -> None:
+        """Forget live ``ids``; compact once the dead outnumber the live."""
+        j, hit = self._slots(ids)
+        gone = j[hit][self._where[j[hit]] >= 0]
+        self._where[gone] = -1
+        self._dead += int(gone.size)
+        if self._dead > self._used - self._dead:
+            self._compact(self._used)
+
+    def _compact(self, need: int) -> None:
+        """Keep the live entries only, in room for ``need`` entries less the dead (at
+        least double what stays, so appends are amortised O(1))."""
+        live = self._where[: self._used] >= 0
+        keys, where = self._keys[: self._used][live], self._where[: self._used][live]
+        cap = max(8, 2 * (need - self._dead))
+        self._keys = np.zeros(cap, dtype=np.int64)
+        self._where = np.full(cap, -1, dtype=np.int64)
+        self._used = int(keys.size)
+        self._keys[: self._used], self._where[: self._used] = keys, where
+        self._dead = 0
 
 
 class Rows:
@@ -47,7 +133,7 @@ class Rows:
         self.cols: FloatArray = np.zeros((n_fields, cap))
         self.consts: FloatArray = np.zeros((cap, n_consts))
         self.ids: IntArray = np.zeros(cap, dtype=np.int64)
-        self.pos: IntArray = np.full(cap, -1, dtype=np.int64)  # id -> row, -1 once gone
+        self.index = IdIndex()  # id -> row, live ids only
         self.next_id = 0
         self.n = 0
         self.lo: list[int] = []
@@ -85,7 +171,7 @@ class Rows:
         self.cols[:, d] = self.cols[:, s]
         self.consts[d] = self.consts[s]
         self.ids[d] = self.ids[s]
-        self.pos[self.ids[d]] = np.arange(dst, dst + count)
+        self.index.set(self.ids[d], np.arange(dst, dst + count))
 
     def _move_rows(self, src: IntArray, dst: IntArray) -> None:
         """Move the rows at positions ``src`` to positions ``dst`` (fancy indices)."""
@@ -94,15 +180,11 @@ class Rows:
         self.cols[:, dst] = self.cols[:, src]
         self.consts[dst] = self.consts[src]
         self.ids[dst] = self.ids[src]
-        self.pos[self.ids[dst]] = dst
+        self.index.set(self.ids[dst], dst)
 
     def reserve(self, m: int) -> IntArray:
         """The next ``m`` row ids (ids are never reused); :meth:`insert` stores their rows."""
         ids = np.arange(self.next_id, self.next_id + m, dtype=np.int64)
-        if self.next_id + m > self.pos.size:
-            pos = np.full(max(2 * self.pos.size, self.next_id + m), -1, dtype=np.int64)
-            pos[: self.pos.size] = self.pos
-            self.pos = pos
         self.next_id += m
         return ids
 
@@ -136,14 +218,14 @@ class Rows:
         self.cols[:, dst] = cols[:, order]
         self.consts[dst] = consts[order]
         self.ids[dst] = ids[order]
-        self.pos[ids[order]] = dst
+        self.index.append(ids[order], dst)
         self.n += m
 
     def delete(self, positions: IntArray) -> None:
-        """Remove the rows at ``positions`` (unique, live)."""
+        """Remove the rows at ``positions`` (unique; their ids may be dropped already)."""
         gone = np.zeros(self.n, dtype=bool)
         gone[positions] = True
-        self.pos[self.ids[positions]] = -1
+        self.index.drop(self.ids[positions])
         left = 0  # where the next group must start once the gaps are closed
         for g in range(len(self.lo)):
             lo, hi = self.lo[g], self.hi[g]

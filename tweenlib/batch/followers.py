@@ -2,9 +2,11 @@
 
 Each row is one follower on one of the batch's paths, with its own ``speed`` (path units
 per second), ``start`` distance, ``mode`` (``"once"``, ``"loop"`` or ``"pingpong"``),
-``lateral_offset`` and ``angle_offset``. Rows are added and removed between frames (ids are
-kept; storage grows by doubling, so adding is amortised O(1)), and :meth:`~FollowerBatch.update`
-advances them all with whole-array numpy: no Python loop over rows.
+``lateral_offset`` and ``angle_offset``. Rows are added and removed between frames (ids come
+from a counter and are never reused; the id column, increasing, is the index, so it is as
+big as the storage: bounded by the most rows held at once; storage grows by doubling, so
+adding is amortised O(1)), and :meth:`~FollowerBatch.update` advances them all with
+whole-array numpy: no Python loop over rows.
 
 The model is :class:`~tweenlib.follow.PathFollower`'s (see :mod:`tweenlib.follow`). A row
 added at clock time ``t₀`` with speed ``v`` on a path of length ``L`` has the phase
@@ -32,19 +34,29 @@ Angles are computed on the first read after an update (``atan2`` is the slowest 
 rows added between frames are placed on the next read or update. After each update,
 ``finished`` holds the ids of the "once" rows that reached their end in it and ``looped``
 those that passed a lap end or a pingpong turn, so a game reacts without per-row callbacks.
+
+An update costs the same whatever its ``dt``: the phase of a loop or pingpong row is taken
+with ``fmod`` (exact), never by walking legs, and ``looped`` names a row at most once per
+update, with ``loop_counts`` capped at :data:`~tweenlib.tween.MAX_REPEATS_PER_UPDATE` (as
+the tween engine caps ``on_repeat``). Inputs are real numbers only (bools, complex,
+datetimes, strings and objects raise ``TypeError``); the clock stops at half the largest
+float (a ``dt`` past it raises), and ``tol`` of a table has a floor float64 can resolve
+(:func:`~tweenlib.batch._arc_lookup.min_tol`).
 """
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from tweenlib._follow_core import MODES, ZERO_SPEED, check_path, headings, unit_tangents
-from tweenlib._validate import non_negative, positive, suggest
+from tweenlib._validate import non_negative, positive
+from tweenlib.batch import _inputs as check
 from tweenlib.batch._arc_lookup import INVERSIONS, ArcLookup
+from tweenlib.batch._inputs import COLUMNS
+from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE
 from tweenlib.typing import FloatArray
 
 __all__ = ["COLUMNS", "FollowerBatch"]
@@ -53,10 +65,9 @@ IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 Rows = slice | npt.NDArray[np.intp]
 
-#: The numeric columns of a row, in the order a 2-D ``rows`` array gives them.
-COLUMNS: tuple[str, ...] = ("speed", "start", "lateral_offset", "angle_offset")
 
 _ONCE, _LOOP, _PINGPONG = (MODES.index(m) for m in ("once", "loop", "pingpong"))
+_LEGS_OF_MODE = np.array([{"once": 0.0, "loop": 1.0, "pingpong": 2.0}[m] for m in MODES])
 _FLOATS = (
     *("speed", "sign", "leg", "phi0", "t0", "end_t", "length", "lat", "aoff"),  # the inputs
     *("phi", "dist", "t", "head", "tx", "ty", "ang"),  # the state: phase, distance, ...
@@ -98,7 +109,7 @@ class FollowerBatch:
         if not plist:
             raise ValueError(f"paths must hold at least one path, got {paths!r}")
         infos = [_check_one(i, p, len(plist)) for i, p in enumerate(plist)]
-        self._inversion = _check_choice("inversion", inversion, INVERSIONS)
+        self._inversion = check.choice_of("inversion", inversion, INVERSIONS)
         tol = positive("tol", tol)
         dims = [
             len(np.asarray(p.evaluate(np.zeros(1)), dtype=np.float64).reshape(-1)) for p in plist
@@ -106,7 +117,8 @@ class FollowerBatch:
         if len(set(dims)) > 1:
             raise ValueError(f"paths must all have one dimension, got dims {dims}")
         self._paths = tuple(plist)
-        self._lookups = tuple(ArcLookup(p, self._inversion, tol) for p in plist)
+        self._lookups = tuple(_lookup(i, p, self._inversion, tol, len(plist))
+                              for i, p in enumerate(plist))  # fmt: skip
         self._lengths = np.array([info[0] for info in infos])
         self._closed = tuple(info[2] for info in infos)
         self._dim = dims[0]
@@ -126,7 +138,7 @@ class FollowerBatch:
         self._looped: IntArray = _EMPTY
         self._loop_counts: IntArray = _EMPTY
         self._tan_ok = self._ang_ok = True  # (no rows yet)
-        self._alloc(max(int(capacity), 1))
+        self._alloc(check.capacity_of(capacity))
 
     # -- storage ----------------------------------------------------------------------------
     def _alloc(self, cap: int) -> None:
@@ -170,11 +182,11 @@ class FollowerBatch:
     ) -> tuple[float, float, float, float, int, int]:
         """One row's checks with add_many's messages (row 0), on floats."""
         sp, st, lat, ang = (
-            _number(name, value)
+            check.number(name, value)
             for name, value in zip(COLUMNS, (speed, start, lateral, angle), strict=True)
         )
         if not (isinstance(mode, str) and mode in MODES):
-            _mode_codes([mode], 1)  # raises with the message and the nearest name
+            check.mode_codes([mode], 1)  # raises with the message and the nearest name
         if isinstance(path, bool) or not isinstance(path, (int, np.integer)):
             raise TypeError(f"column 'path' must be integers (path indices), got {path!r}")
         p = int(path)
@@ -225,27 +237,30 @@ class FollowerBatch:
         value raises ``ValueError`` naming its row and column, and nothing is added.
         """
         self._apply_staged()  # ids stay in the order of the calls
-        cols = _columns(speed, start, lateral_offset, angle_offset)
-        m = _row_count({**cols, "mode": mode, "path": path})
+        cols = check.columns(speed, start, lateral_offset, angle_offset)
+        m = check.row_count({**cols, "mode": mode, "path": path})
         num = {name: np.broadcast_to(val, (m,)) for name, val in cols.items()}
         for name, val in num.items():
-            _check_finite(name, val)
-        modes = _mode_codes(mode, m)
+            check.check_finite(name, val)
+        modes = check.mode_codes(mode, m)
         pidx = self._path_index(path, m)
         self._check_rows(num, modes, pidx)
         rows = self._write(num, modes, pidx, m)  # placed on the next read or update (_flush)
         return np.array(self._cols["id"][rows])
 
     def _path_index(self, path: Any, m: int) -> npt.NDArray[np.intp]:
-        arr = np.asarray(path)
-        if arr.dtype.kind not in "iu" or arr.ndim > 1:
+        raw = np.asarray(path)
+        if raw.dtype.kind not in "iu":
             raise TypeError(f"column 'path' must be integers (path indices), got {path!r}")
-        arr = np.broadcast_to(arr, (m,)).astype(np.intp)
-        bad = (arr < 0) | (arr >= len(self._paths))
+        if raw.ndim > 1:
+            raise ValueError(f"column 'path' must be an index or 1-D, got shape {raw.shape}")
+        wide = np.broadcast_to(raw, (m,))
+        bad = (wide < 0) | (wide >= len(self._paths))  # (before a cast that could wrap)
+        arr = np.where(bad, -1, wide).astype(np.intp)
         if bad.any():
             i = int(np.argmax(bad))
             raise ValueError(
-                f"row {i}, column 'path': no path {int(arr[i])} (the batch has "
+                f"row {i}, column 'path': no path {int(wide[i])} (the batch has "
                 f"{len(self._paths)}: indices 0 to {len(self._paths) - 1})"
             )
         return arr
@@ -328,15 +343,13 @@ class FollowerBatch:
         self._pending = int(keep[: self._pending].sum())  # the added rows stay a suffix
         self._n = left
 
-    def _slots(self, ids: Any, name: str) -> npt.NDArray[np.intp]:
-        """Row indices of ``ids`` (ids are increasing in row order: a binary search)."""
+    def _slots(self, ids: Any, name: str, distinct: bool = True) -> npt.NDArray[np.intp]:
+        """Row indices of ``ids`` (ids are increasing in row order: a binary search);
+        ``distinct``: an id given twice is refused (remove, set_speed; not a lookup)."""
         self._apply_staged()
-        arr = np.asarray(ids)
+        arr = check.id_array(name, ids)
         if arr.size == 0:
             return np.zeros(0, dtype=np.intp)
-        if arr.dtype.kind not in "iu" or arr.dtype == np.bool_:
-            raise TypeError(f"{name} must be integer row ids, got {ids!r}")
-        arr = arr.ravel()
         have = self._cols["id"][: self._n]
         slots = np.searchsorted(have, arr)
         found = slots < self._n
@@ -347,14 +360,16 @@ class FollowerBatch:
                 f"{name}[{j}] = {int(arr[j])} is not a row of this batch (never added, or "
                 f"removed); the batch has {self._n} rows"
             )
+        if distinct:
+            check.distinct(name, arr)
         return slots.astype(np.intp)
 
     def index_of(self, ids: Any) -> Any:
         """The row (into ``positions``, ``angles``...) of each id: an int for an int, an
         array for an array (as ``TweenBatch.index_of``)."""
         if np.ndim(ids) == 0:
-            return int(self._slots(np.asarray([ids]), "id")[0])
-        return self._slots(ids, "ids")
+            return int(self._slots(np.asarray([ids]), "id", distinct=False)[0])
+        return self._slots(ids, "ids", distinct=False)
 
     def __contains__(self, row_id: object) -> bool:
         if isinstance(row_id, bool) or not isinstance(row_id, (int, np.integer)):
@@ -372,6 +387,12 @@ class FollowerBatch:
         ("once") or passed a lap end or turn ("loop", "pingpong") in this update.
         """
         step = non_negative("dt", dt)
+        before = self._hi + self._lo
+        if before + step > check.MAX_TIME:
+            raise ValueError(
+                f"dt = {dt!r} would carry the batch clock past {check.MAX_TIME!r} s, half "
+                f"the largest float (time is {before!r})"
+            )
         self._apply_staged()  # before the clock moves: staged rows start now
         self._finished = self._looped = self._loop_counts = _EMPTY
         if step == 0.0:
@@ -381,15 +402,15 @@ class FollowerBatch:
         # Neumaier's compensated sum: τ is the exact Σ dt rounded once, whatever the split
         self._lo += (hi - tau) + step if abs(hi) >= abs(step) else (step - tau) + hi
         self._hi = tau
-        self._place(slice(0, self._n), update=True)
+        self._place(slice(0, self._n), since=before)
         self._pending = self._n
 
     def set_speed(self, ids: Any, speed: Any) -> None:
         """Change the speed of rows from now on (a number or one per id); each phase is
         rebased at the current point, as ``PathFollower.speed = v`` does."""
         slots = self._slots(ids, "ids")
-        sp = np.broadcast_to(np.asarray(speed, dtype=np.float64), slots.shape)
-        _check_finite("speed", sp)
+        sp = check.per_id("speed", speed, slots.size)
+        check.check_finite("speed", sp)
         c = self._cols
         neg = (sp < 0.0) & (c["mode"][slots] == _ONCE)
         if neg.any():
@@ -398,18 +419,31 @@ class FollowerBatch:
                 f"row {int(slots[j])}, column 'speed': must be >= 0 in 'once' mode, "
                 f"got {float(sp[j])!r}"
             )
-        c["phi0"][slots] = c["phi"][slots]
+        phi, legs = c["phi"][slots], _legs(c["mode"][slots])
+        # rebased at the current phase, less whole periods (loop, pingpong): phases stay small
+        reduced = np.where(legs > 0.0, phi - legs * np.floor(phi / np.maximum(legs, 1.0)), phi)
+        c["phi0"][slots] = c["phi"][slots] = reduced
         c["t0"][slots] = self._hi + self._lo
-        self._set_timing(slots, np.array(sp))
+        self._set_timing(slots, sp)
 
     # -- placing ----------------------------------------------------------------------------
-    def _place(self, rows: Rows, *, update: bool) -> None:
-        """Phases at the clock, then distances and points of ``rows`` (angles on demand)."""
+    def _place(self, rows: Rows, *, since: float | None = None) -> None:
+        """Phases at the clock, then distances and points of ``rows`` (angles on demand);
+        ``since``: the clock of the last update, when this is one (events are found).
+
+        Loop and pingpong rows repeat every period of 1 or 2 legs, so the time into the
+        current period is ``fmod(τ − t₀, period)``, exact however long the clock has run
+        (no ``(τ − t₀)/T`` of a huge count rounded away), and the phase kept is
+        ``φ₀ + σ·fmod(…)/T``, within a period or two of 0."""
         c = self._cols
         now = self._hi + self._lo
         mode = c["mode"][rows]
         once = mode == _ONCE
-        phi = c["phi0"][rows] + c["sign"][rows] * ((now - c["t0"][rows]) / c["leg"][rows])
+        legs, leg = _legs(mode), c["leg"][rows]
+        elapsed = now - c["t0"][rows]
+        with np.errstate(over="ignore"):  # 2·leg = inf: fmod(x, inf) = x, still exact
+            span = np.where(once, elapsed, np.fmod(elapsed, np.where(once, 1.0, legs) * leg))
+        phi = c["phi0"][rows] + c["sign"][rows] * (span / leg)
         ended = now >= c["end_t"][rows]  # "once" rows past their end time (never at speed 0)
         phi = np.where(ended, 1.0, np.where(once, np.minimum(phi, 1.0), phi))
         k = np.where(once, 0.0, np.floor(phi))
@@ -418,8 +452,8 @@ class FollowerBatch:
         back = (mode == _PINGPONG) & (half != np.floor(half))  # odd legs: the way back
         f = np.where(back, 1.0 - f, f)
         d = f * c["length"][rows]
-        if update:
-            self._events(rows, phi, once, ended)
+        if since is not None:
+            self._events(rows, phi, once, ended, (now - since) / leg)
         c["phi"][rows], c["dist"][rows] = phi, d
         c["head"][rows] = np.where(back, -c["sign"][rows], c["sign"][rows])
         if len(self._paths) == 1:
@@ -432,7 +466,7 @@ class FollowerBatch:
                 sel = base[pidx == p]
                 if sel.size:
                     tangents &= self._place_on(p, sel)
-        self._tan_ok = tangents and (update or self._tan_ok)
+        self._tan_ok = tangents and (since is not None or self._tan_ok)
         self._ang_ok = False
 
     def _place_on(self, p: int, rows: Rows) -> bool:
@@ -489,21 +523,34 @@ class FollowerBatch:
             tx[inner], ty[inner] = unit_tangents(path, t[inner], d[inner], length, closed)
         return tx, ty
 
-    def _events(self, rows: Rows, phi: FloatArray, once: BoolArray, ended: BoolArray) -> None:
+    def _events(
+        self, rows: Rows, phi: FloatArray, once: BoolArray, ended: BoolArray, moved: FloatArray
+    ) -> None:
         """Ids that finished (reached their end time in "once": a row standing still at
         the end is not done, as a PathFollower at speed 0 never completes) or passed a leg
-        end."""
+        end, from the kept phase ``old`` (at the last update) to ``phi``.
+
+        ``phi`` is reduced to a period (see :meth:`_place`), so the legs crossed are counted
+        on the unreduced phase ``phi + j·period``, ``j`` the whole periods between it and
+        ``old + σ·moved`` (``moved``: the legs this update covers). Counts telescope from
+        update to update, so a leg end is counted once whatever the rounding near it."""
         c = self._cols
         old = c["phi"][rows]
         fin = ended & ~c["done"][rows]
         c["done"][rows] |= fin
-        up = np.floor(phi) - np.floor(old)
-        down = np.ceil(old) - np.ceil(phi)
-        laps = np.where(once, 0.0, np.where(phi > old, up, down))
+        legs = np.maximum(_legs(c["mode"][rows]), 1.0)
+        with np.errstate(over="ignore", invalid="ignore"):  # huge moves: counted as many
+            ahead = old + c["sign"][rows] * moved
+            whole = np.rint((ahead - phi) / legs) * legs
+            up = (np.floor(phi) + whole) - np.floor(old)
+            down = np.ceil(old) - (np.ceil(phi) + whole)
+            laps = np.where(once, 0.0, np.where(ahead > old, up, down))
+            vast = ~(np.abs(moved) < 2.0**50)  # j past exact integers: "very many" legs
+            laps = np.where(vast & ~once & (moved != 0.0), np.inf, laps)
         crossed = laps > 0.0
         ids = c["id"][rows]
         self._finished, self._looped = ids[fin], ids[crossed]
-        self._loop_counts = laps[crossed].astype(np.int64)
+        self._loop_counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE).astype(np.int64)
 
     # -- state ------------------------------------------------------------------------------
     def __len__(self) -> int:
@@ -514,11 +561,23 @@ class FollowerBatch:
         """Number of rows."""
         return len(self)
 
+    @property
+    def capacity(self) -> int:
+        """Rows the batch holds before it grows (it doubles)."""
+        self._apply_staged()
+        return self._cap
+
+    @property
+    def id_index_size(self) -> int:
+        """Entries of the id index: the ids are a column of the rows, increasing, searched
+        by bisection, so it is the capacity (bounded by the most rows held at once)."""
+        return self.capacity
+
     def _flush(self) -> None:
         """Place the rows added since the last update (their phase is their start's)."""
         self._apply_staged()
         if self._pending < self._n:
-            self._place(slice(self._pending, self._n), update=False)
+            self._place(slice(self._pending, self._n))
             self._pending = self._n
 
     def _view(self, name: str) -> Any:
@@ -631,95 +690,23 @@ class FollowerBatch:
         )
 
 
-# -- argument checks (pure) ---------------------------------------------------------------
+# -- argument checks (pure; the shared ones are in _inputs) --------------------------------
+def _legs(mode: npt.NDArray[np.int8]) -> FloatArray:
+    """Legs a period: 1 in "loop", 2 in "pingpong" (there and back), 0 in "once"."""
+    out: FloatArray = np.choose(mode, _LEGS_OF_MODE)
+    return out
+
+
+def _lookup(i: int, path: Any, inversion: str, tol: float, n: int) -> ArcLookup:
+    try:
+        return ArcLookup(path, inversion, tol)
+    except ValueError as exc:
+        raise ValueError(f"paths[{i}]: {exc}" if n > 1 else str(exc)) from None
+
+
 def _check_one(i: int, path: Any, n: int) -> tuple[float, int, bool]:
     try:
         return check_path(path)
     except (TypeError, ValueError) as exc:
         where = f"paths[{i}]: " if n > 1 else ""
         raise type(exc)(f"{where}{exc}") from None
-
-
-def _check_choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
-    if isinstance(value, str) and value in choices:
-        return value
-    near = suggest(value, choices, 2, cutoff=0.0)
-    raise ValueError(f"{name} must be one of {choices}, got {value!r}; did you mean {near}?")
-
-
-def _columns(speed: Any, start: Any, lateral: Any, angle: Any) -> dict[str, FloatArray]:
-    """The numeric columns as float arrays (0-d or 1-d), rows of ``speed`` unpacked."""
-    cols = {"speed": speed, "start": start, "lateral_offset": lateral, "angle_offset": angle}
-    out: dict[str, FloatArray] = {}
-    for name, val in cols.items():
-        try:
-            out[name] = np.asarray(val, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise TypeError(f"column {name!r} must be numbers, got {val!r}") from None
-    rows = out["speed"]
-    if rows.ndim == 2:
-        width = rows.shape[1]
-        if not 1 <= width <= len(COLUMNS):
-            raise ValueError(
-                f"rows must have 1 to {len(COLUMNS)} columns {COLUMNS}, got width {width}"
-            )
-        for j in range(width):
-            out[COLUMNS[j]] = rows[:, j]
-    for name, arr in out.items():
-        if arr.ndim > 1:
-            raise ValueError(f"column {name!r} must be a number or 1-D, got shape {arr.shape}")
-    return out
-
-
-def _row_count(cols: dict[str, Any]) -> int:
-    """The number of rows: the common length of the 1-D columns (1 if all are scalars)."""
-    lengths = {}
-    for name, val in cols.items():
-        if isinstance(val, str):
-            continue
-        shape = np.shape(val)
-        if shape:
-            lengths[name] = shape[0]
-    if len(set(lengths.values())) > 1:
-        text = ", ".join(f"{k} {v}" for k, v in lengths.items())
-        raise ValueError(f"columns must have one length (rows), got {text}")
-    return next(iter(lengths.values()), 1)
-
-
-def _number(name: str, value: Any) -> float:
-    """A single row's number, with add_many's messages."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"column {name!r} must be numbers, got {value!r}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"row 0, column {name!r}: must be finite, got {x!r}")
-    return x
-
-
-def _check_finite(name: str, arr: FloatArray) -> None:
-    bad = ~np.isfinite(arr)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise ValueError(f"row {i}, column {name!r}: must be finite, got {float(arr[i])!r}")
-
-
-def _mode_codes(mode: Any, m: int) -> npt.NDArray[np.int8]:
-    if isinstance(mode, str):
-        names = np.array([mode])
-        inverse = np.zeros(m, dtype=np.intp)
-    else:
-        names, inverse = np.unique(
-            np.asarray(list(mode), dtype=object).astype(str), return_inverse=True
-        )
-    codes = np.empty(names.size, dtype=np.int8)
-    for j, name in enumerate(names.tolist()):  # over the distinct names, not the rows
-        if name not in MODES:
-            i = int(np.argmax(inverse == j))
-            near = suggest(name, MODES, 1, cutoff=0.0)
-            raise ValueError(
-                f"row {i}, column 'mode': must be one of {MODES}, got {name!r}; "
-                f"did you mean {near[0]!r}?"
-            )
-        codes[j] = MODES.index(name)
-    out: npt.NDArray[np.int8] = codes[inverse]
-    return out

@@ -26,6 +26,19 @@ subtractions (:mod:`tweenlib.batch._phase`), the exact ``fmod`` running only for
 reached a loop end this frame. The ease call is the easing's unchecked kernel
 (:func:`tweenlib.easing._core.kernel`: ``p`` is clipped to [0, 1] already, so the public
 range checks are skipped) writing into a scratch buffer that is blended at once.
+
+Limits, each refused at the call with the argument named: inputs are real numbers only
+(bools, complex, datetimes, strings and objects raise ``TypeError``); a duration is 0 or
+between the smallest normal float (``1/duration`` finite) and a quarter of the largest; the
+clock stops at half the largest float (a ``dt`` past it raises). Ids come from a counter and
+are never reused; the id index holds live ids only (:mod:`tweenlib.batch._rows`), so it
+stays within about twice the live rows however many were ever added (:attr:`~TweenBatch.
+id_index_size`). An update costs the same whatever its ``dt``: the loop is found with
+``fmod``, never walked, ``looped`` names a row at most once per update and a ``repeat=-1``
+row's loop count is capped at :data:`~tweenlib.tween.MAX_REPEATS_PER_UPDATE`, as the
+engine caps ``on_repeat``. Rows whose ends or ``end − start`` pass ``WIDE`` (2⁻²⁰ of the
+largest float) blend as ``(1 − e)·start + e·end`` (``end − start`` may overflow) and
+saturate at ± the largest float, so ``values`` never holds inf or NaN.
 """
 
 from __future__ import annotations
@@ -44,7 +57,7 @@ from tweenlib.easing._core import Easing, kernel
 from tweenlib.interpolate import HUE_METHODS, SPACES, lerp_color_array
 from tweenlib.interpolate._checks import choice
 from tweenlib.tween._clock import Clock
-from tweenlib.tween.animation import check_dt, check_repeat
+from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, check_dt, check_repeat
 from tweenlib.typing import FloatArray
 
 __all__ = ["TweenBatch"]
@@ -65,16 +78,25 @@ _CONSTS = 11
 _VALUE, _START, _STEP, _END = range(4)
 
 _NO_IDS: IntArray = np.zeros(0, dtype=np.int64)
+#: Loop counts are exact up to here (finite repeats past 2**53 are not exact floats anyway).
+_COUNT_CAP = 2.0**62
+_EXACT_K = 2.0**53
+_K_STORED = 2.0**1000
+_MAX = float(np.finfo(np.float64).max)
+#: Rows with an end, or end − start, beyond this magnitude are *wide*: blended in a form
+#: that cannot overflow (``_Group.wide``). Below it, ``start + e·step`` stays finite for any
+#: ease with |e| < 2**20.
+WIDE = _MAX / 2.0**20
 
 
 class _Group:
     """One easing's slice of rows: its unchecked kernel (the batch's ``p`` is in [0, 1]
     already); ``pin`` when the ease misses its exact ends (steps)."""
 
-    __slots__ = ("ease", "is_linear", "kernel", "pin", "views")
+    __slots__ = ("ease", "is_linear", "kernel", "pin", "views", "wide")
 
-    def __init__(self, ease: Easing) -> None:
-        self.ease = ease
+    def __init__(self, ease: Easing, wide: bool) -> None:
+        self.ease, self.wide = ease, wide
         self.is_linear = ease is linear
         self.kernel = kernel(ease)
         #: ``((lo, hi), cols, value, step, start)``: the group's blend views, kept while its
@@ -83,6 +105,22 @@ class _Group:
         self.views = None
         ends = np.asarray(ease(np.array([0.0, 1.0])))
         self.pin = isinstance(ease, Steps) or not (ends[0] == 0.0 and ends[1] == 1.0)
+
+
+def _duration(value: float, name: str = "duration") -> float:
+    """0, or from the smallest normal float (``1/duration`` is finite) to a quarter of the
+    largest (loop origins ``(k + 1)·duration`` stay finite up to the clock's limit)."""
+    if 0.0 < value < check.MIN_DURATION:
+        raise ValueError(
+            f"{name} must be 0 or >= {check.MIN_DURATION!r} (the smallest normal float; "
+            f"1/{name} must be finite), got {value!r}"
+        )
+    if value > check.MAX_DURATION:
+        raise ValueError(
+            f"{name} must be <= {check.MAX_DURATION!r} (a quarter of the largest float), "
+            f"got {value!r}"
+        )
+    return value
 
 
 class TweenBatch:
@@ -129,7 +167,8 @@ class TweenBatch:
         self._groups: list[_Group] = []
         self._group_of: dict[Any, int] = {}
         self._clock = Clock()
-        self._report: tuple[IntArray, FloatArray, Any] | None = None  # ids, crossed, done
+        # ids, loops crossed, done, forever (of the rows re-located in the last update)
+        self._report: tuple[IntArray, FloatArray, Any, Any] | None = None
         self._reports: tuple[IntArray, IntArray, IntArray] = (_NO_IDS, _NO_IDS, _NO_IDS)
         self._staged: list[tuple[Any, ...]] = []  # rows added since the last sync …
         self._staged_ids: list[int] = []  # … and their ids
@@ -169,6 +208,13 @@ class TweenBatch:
         """The batch clock: the compensated sum of every ``dt`` so far."""
         return self._clock.now
 
+    @property
+    def id_index_size(self) -> int:
+        """Entries of the id → row index: within about twice the live rows, however many
+        rows were ever added (ids are never reused; removed ones are compacted away)."""
+        self._sync()
+        return self._rows.index.size
+
     def __len__(self) -> int:
         self._sync()
         return self._rows.n
@@ -177,7 +223,7 @@ class TweenBatch:
         if isinstance(row_id, bool) or not isinstance(row_id, (int, np.integer)):
             return False
         self._sync()
-        return 0 <= int(row_id) < self._rows.next_id and self._rows.pos[int(row_id)] >= 0
+        return self._rows.index.find_one(int(row_id)) >= 0
 
     @property
     def values(self) -> FloatArray:
@@ -218,23 +264,29 @@ class TweenBatch:
 
     @property
     def looped(self) -> IntArray:
-        """Ids of the rows that crossed loop boundaries in the last update, ascending."""
+        """Ids of the rows that crossed loop boundaries in the last update, ascending: each
+        row at most once, however many loops a long ``dt`` crossed (see :attr:`loop_counts`)."""
         return self._reported()[1]
 
     @property
     def loop_counts(self) -> IntArray:
-        """How many loop boundaries each row of :attr:`looped` crossed (``on_repeat`` count)."""
+        """How many loop boundaries each row of :attr:`looped` crossed (``on_repeat`` count):
+        for ``repeat=-1`` rows at most :data:`~tweenlib.tween.MAX_REPEATS_PER_UPDATE`, as
+        the engine fires ``on_repeat`` (a huge ``dt`` jumps to the exact phase, and no
+        update walks loops one by one); finite repeats are counted in full."""
         return self._reported()[2]
 
     def _reported(self) -> tuple[IntArray, IntArray, IntArray]:
         """The reports of the last update, sorted by id when first asked for (a frame whose
         reports nobody reads does not pay for them)."""
         if self._report is not None:
-            ids, crossed, done = self._report
+            ids, crossed, done, forever = self._report
             order = np.argsort(ids)
-            ids, crossed, done = ids[order], crossed[order], done[order]
+            ids, crossed, done, forever = ids[order], crossed[order], done[order], forever[order]
             moved = crossed > 0.0
-            self._reports = (ids[done], ids[moved], crossed[moved].astype(np.int64))
+            counts = np.minimum(crossed[moved], _COUNT_CAP)  # (a float past 2**63 → int)
+            np.minimum(counts, MAX_REPEATS_PER_UPDATE, out=counts, where=forever[moved])
+            self._reports = (ids[done], ids[moved], counts.astype(np.int64))
             self._report = None
         return self._reports
 
@@ -259,15 +311,8 @@ class TweenBatch:
 
     def _positions(self, name: str, ids: Any, scalar: bool) -> IntArray:
         """Row positions of ``ids``, or ``ValueError`` naming the first id not in the batch."""
-        if ids.size == 0:
-            return np.zeros(0, dtype=np.int64)  # (an empty list is float64 to numpy)
-        if ids.dtype.kind not in "iu" or ids.dtype == np.bool_:
-            raise TypeError(f"{name} must be integer row ids, got {ids!r}")
-        ids = ids.astype(np.int64).reshape(-1)
-        rows = self._rows
-        ok = (ids >= 0) & (ids < rows.next_id)
-        pos = np.full(ids.shape, -1, dtype=np.int64)
-        pos[ok] = rows.pos[ids[ok]]
+        ids = check.id_array(name, ids)
+        pos = self._rows.index.find(ids)
         bad = pos < 0
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
@@ -295,7 +340,7 @@ class TweenBatch:
         row = (
             self._row("start", start),
             self._row("end", end),
-            non_negative("duration", duration),
+            _duration(non_negative("duration", duration)),
             check.ease_of("ease", ease),
             non_negative("delay", delay),
             float(check_repeat(repeat)),
@@ -382,6 +427,11 @@ class TweenBatch:
             check.repeats("repeats", repeats, m),
             check.bools("yoyos", yoyos, m),
         )
+        short = (checked[2] > 0.0) & (checked[2] < check.MIN_DURATION)
+        short |= checked[2] > check.MAX_DURATION
+        if short.any():
+            i = int(np.flatnonzero(short)[0])
+            _duration(float(checked[2][i]), f"durations[{i}]")
         never = (checked[5] == -1.0) & (checked[2] == 0.0)
         if never.any():
             i = int(np.flatnonzero(never)[0])
@@ -437,19 +487,28 @@ class TweenBatch:
         cols[THR] = np.where(k[LAST] == 0.0, np.minimum(k[THR0], k[ACTM]), k[THR0])
         cols[self._block(_VALUE)] = starts.T  # the value before the first update
         cols[self._block(_START)] = starts.T
-        cols[self._block(_STEP)] = ends.T if self._space is not None else (ends - starts).T
+        with np.errstate(over="ignore"):  # inf only in wide rows, which blend from START/END
+            cols[self._block(_STEP)] = ends.T if self._space is not None else (ends - starts).T
         cols[self._block(_END)] = ends.T
-        groups = np.array([self._group(e) for e in eases], dtype=np.int64)
+        if self._space is None:
+            with np.errstate(over="ignore"):  # end − start may overflow: such rows are wide
+                span = np.maximum(np.abs(starts), np.abs(ends)).max(axis=1, initial=0.0)
+                span = np.maximum(span, np.abs(ends - starts).max(axis=1, initial=0.0))
+            wide = (span > WIDE).tolist()
+        else:
+            wide = [False] * m
+        groups = np.array([self._group(e, w) for e, w in zip(eases, wide, strict=True)],
+                          dtype=np.int64)  # fmt: skip
         self._rows.insert(groups, cols, np.ascontiguousarray(k.T), ids)
         if self._rows.capacity > self._flag.size:
             self._buffers(self._rows.capacity)
 
-    def _group(self, ease: Easing) -> int:
-        g = self._group_of.get(ease)
+    def _group(self, ease: Easing, wide: bool) -> int:
+        g = self._group_of.get((ease, wide))
         if g is None:
             g = self._rows.add_group()
-            self._groups.append(_Group(ease))
-            self._group_of[ease] = g
+            self._groups.append(_Group(ease, wide))
+            self._group_of[(ease, wide)] = g
         return g
 
     def remove(self, ids: Any) -> None:
@@ -457,19 +516,16 @@ class TweenBatch:
         ``ValueError`` and nothing is removed."""
         if self._staged:
             self._sync()  # (staged rows have no position yet)
-        rows = self._rows
-        if type(ids) is int and 0 <= ids < rows.next_id and rows.pos[ids] >= 0:
-            self._doomed.append(rows.pos[ids : ids + 1].copy())  # one row: no numpy checks
-            rows.pos[ids] = -1
+        index = self._rows.index
+        if type(ids) is int and (at := index.find_one(ids)) >= 0:
+            self._doomed.append(np.array([at], dtype=np.int64))  # one row: no numpy checks
+            index.drop(np.array([ids], dtype=np.int64))
             return
         scalar = np.ndim(ids) == 0
         arr = np.asarray([ids] if scalar else ids)
         pos = self._positions("id" if scalar else "ids", arr, scalar)
-        uniq, first = np.unique(pos, return_index=True)
-        if uniq.size != pos.size:
-            dup = np.setdiff1d(np.arange(pos.size), first)[0]
-            raise ValueError(f"ids[{int(dup)}] = {int(arr.reshape(-1)[dup])} is given twice")
-        self._rows.pos[self._rows.ids[pos]] = -1  # gone for every lookup from now on
+        check.distinct("ids", check.id_array("ids", arr))
+        index.drop(self._rows.ids[pos])  # gone for every lookup from now on
         self._doomed.append(pos)  # the rows themselves go at the next _sync
 
     # ------------------------------------------------------------------ driving
@@ -477,6 +533,11 @@ class TweenBatch:
         """Advance every row by ``dt`` seconds (finite, >= 0) and recompute :attr:`values`;
         :attr:`finished`, :attr:`looped` and :attr:`loop_counts` report this update."""
         step = check_dt(dt)
+        if self._clock.now + step > check.MAX_TIME:
+            raise ValueError(
+                f"dt = {dt!r} would carry the batch clock past {check.MAX_TIME!r} s, half "
+                f"the largest float (time is {self._clock.now!r})"
+            )
         self._sync()
         self._report, self._reports = None, (_NO_IDS, _NO_IDS, _NO_IDS)
         if step == 0.0:
@@ -513,10 +574,16 @@ class TweenBatch:
         k, rem, done = locate(u, f[C], f[SAFE], f[DUST], f[ACT], f[LAST])
         np.copyto(k, f[LAST], where=done)  # done: the final loop (k may have run past it)
         crossed = k - f[K]
+        vast = ~(k < _EXACT_K)  # past 2**53 loops, k is a rounded count (or inf)
+        if vast.any():
+            np.maximum(crossed, 1.0, out=crossed, where=vast)  # any move there is a loop
+            np.minimum(k, _K_STORED, out=k)  # (inf past the float range; k·c stays finite)
         self._rows.consts[idx, K] = k
-        mirror = np.fmod(k, 2.0)  # 1.0 on odd loops …
+        mirror = np.fmod(k, 2.0)  # 1.0 on odd loops (none past 2**53: floats there are even) …
         mirror *= f[YO]  # … of a yoyo: measured back from the loop's end
         ph, pl = loop_origin(k + mirror, f[C], f[CHI], f[CLO])
+        if vast.any():  # k·c is not u − r there: measure from u − r as the sum u + (−r)
+            ph[vast], pl[vast] = u[vast], -rem[vast]
         inv = (1.0 - 2.0 * mirror) / f[SAFE]  # 1/c or −1/c (1 for a zero cycle)
         back = mirror * f[C]
         thr = f[THR0] - back
@@ -531,7 +598,7 @@ class TweenBatch:
             rem[done] = -np.inf
         cols[PH, idx], cols[PL, idx], cols[INV, idx], cols[THR, idx] = ph, pl, inv, thr
         r[idx] = rem
-        self._report = (self._rows.ids[idx], crossed, done)
+        self._report = (self._rows.ids[idx], crossed, done, f[LAST] == np.inf)
 
     def _settle(self, rows: IntArray, at_start: np.ndarray[Any, np.dtype[np.bool_]]) -> None:
         """Done rows hold their exact final value: ``start + e·0`` with start set to the end
@@ -591,9 +658,27 @@ class TweenBatch:
             if not group.is_linear:
                 eg = scratch[: hi - lo]
                 self._ease_group(g, pg, eg)
+            if group.wide:
+                self._blend_wide(lo, hi, eg)
+                continue
             out = views[2]
             np.multiply(views[3], eg, out=out)
             out += views[4]
+
+    def _blend_wide(self, lo: int, hi: int, e: FloatArray) -> None:
+        """Wide rows (``|end − start|`` may pass the largest float): ``(1 − e)·start +
+        e·end``, exact at e = 0 and 1 and finite for e in [0, 1]; where an overshooting
+        ease still overflows, ``2·(start/2 + e·(end/2 − start/2))`` (no ∞ − ∞), saturated
+        at ±max float: a value past the float range shows as the largest float."""
+        cols, at = self._rows.cols, slice(lo, hi)
+        start, end = cols[self._block(_START), at], cols[self._block(_END), at]
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = start * (1.0 - e) + end * e
+            bad = ~np.isfinite(out)
+            if bad.any():
+                half = 0.5 * start + e * (0.5 * end - 0.5 * start)
+                np.copyto(out, np.clip(2.0 * half, -_MAX, _MAX), where=bad)
+        cols[self._block(_VALUE), at] = out
 
     def __repr__(self) -> str:
         space = "" if self._space is None else f", space={self._space!r}"
