@@ -13,6 +13,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._validate import END_DUST, suggest
 from tweenlib.tween._deps import resolve_ease
@@ -21,6 +22,7 @@ from tweenlib.typing import CurveLike, FloatArray
 __all__ = [
     "CHORD",
     "EASE_CELLS",
+    "FAR_LEGS",
     "KNOT_DUST",
     "MODES",
     "ZERO_SPEED",
@@ -30,6 +32,8 @@ __all__ = [
     "check_mode",
     "check_path",
     "ease_batch",
+    "far_leg",
+    "far_legs",
     "heading",
     "headings",
     "invert",
@@ -55,6 +59,14 @@ KNOT_DUST = 1e-12
 
 #: An eased leg is searched for knots in this many equal cells of its time (see on_point).
 EASE_CELLS = 64
+
+#: From this many legs on, the phase ``φ₀ + σ·u / leg_time`` as one float keeps fewer than
+#: 33 bits of its fraction (2⁻⁵²·2²⁰ = 2⁻³² of a leg): the leg and the fraction into it come
+#: from an exact remainder instead (:func:`far_leg`).
+FAR_LEGS = 2.0**20
+
+#: The largest finite float: a phase is clamped to it, so no phase is ever infinite.
+MAX_PHASE = 1.7976931348623157e308
 
 
 #: What a follower needs from a path (any tweenlib Curve or Spline conforms): the shared
@@ -243,6 +255,40 @@ def ease_batch(ease: Callable[[float], float], f: FloatArray) -> FloatArray:
         y = np.asarray(np.frompyfunc(ease, 1, 1)(x), dtype=np.float64)
     g[inner] = np.clip(y, 0.0, 1.0)
     return g
+
+
+def far_leg(phi_base: float, sign: float, u: float, leg_time: float) -> tuple[bool, float]:
+    """``(odd, f)``: whether the leg is odd, and the fraction into it, ``u`` seconds after
+    the phase was ``phi_base`` (``sign``: the direction), for a phase too large for a float
+    to hold its fraction.
+
+    The travel over ``u`` comes from one remainder, ``fmod(σ·u, 2·leg_time)``, which is exact
+    in IEEE arithmetic (as the engine's loops; ``2·leg_time`` keeps the parity a pingpong
+    needs), then one division and one addition: the fraction is good to a few ulps of 1 at
+    any time. With ``leg_time = inf`` (speed 0) the phase stays ``phi_base``.
+
+    >>> far_leg(0.0, 1.0, 1e9 + 0.3125, 0.25)  # 4e9 legs (an even number), then 1.25 more
+    (True, 0.25)
+    """
+    if not -MAX_PHASE <= u <= MAX_PHASE:  # a driver's clock past the largest float
+        u = MAX_PHASE if u > 0.0 else (-MAX_PHASE if u < 0.0 else 0.0)
+    x = math.fmod(sign * u, 2.0 * leg_time) / leg_time  # in (−2, 2)
+    s = (phi_base % 2.0 + x) % 2.0  # in [0, 2], 2 only by rounding of a tiny negative
+    if s >= 2.0:
+        s = 0.0
+    return (True, s - 1.0) if s >= 1.0 else (False, s)
+
+
+def far_legs(
+    phi_base: float, sign: float, u: FloatArray, leg_time: float
+) -> tuple[npt.NDArray[np.bool_], FloatArray]:
+    """Batch twin of :func:`far_leg`: ``(odd, f)`` arrays."""
+    x = np.fmod(sign * u, 2.0 * leg_time) / leg_time
+    s = np.mod(phi_base % 2.0 + x, 2.0)
+    s = np.where(s >= 2.0, 0.0, s)
+    odd: npt.NDArray[np.bool_] = s >= 1.0
+    f: FloatArray = np.where(odd, s - 1.0, s)
+    return odd, f
 
 
 def leg_fractions(phi: FloatArray, at_end: Any, mode: str) -> FloatArray:

@@ -23,11 +23,17 @@ distance along a path of length ``L`` is
 (the return leg of a pingpong is the outward leg played backwards). ``on_point`` and
 ``on_loop`` events come from the legs ``φ`` crosses, each knot firing on *arrival*
 (half-open intervals), keyed by the time they happen, so any split of a time span fires the
-same callbacks in the same order as one update of the span. The path is only used through
+same callbacks in the same order as one update of the span. A span of more than
+:data:`~tweenlib.tween.MAX_REPEATS_PER_UPDATE` leg ends (a stall of hours, a ``dt`` of 1e9)
+fires the events of its first that many legs only, as the engine's repeat-forever tweens
+do, and lands on the exact phase of its end time: every update does work bounded by the
+events it fires, never by ``dt``. Beyond :data:`~tweenlib._follow_core.FAR_LEGS` legs the
+leg and the fraction into it come from the exact remainder ``fmod(t − t₀, 2·leg_time)``
+(a float phase that large has lost its fraction). The path is only used through
 the :class:`FollowPath` protocol (evaluate, velocity, arc length), so any tweenlib curve or
 spline, or a user's own class, can be followed.
 
-Two evaluation paths (DESIGN.md): a :class:`PathFollower` is the scalar path (floats and
+Two evaluation paths: a :class:`PathFollower` is the scalar path (floats and
 tuples, pure Python through a tweenlib spline's scalar methods), one object per sprite with
 its own callbacks; :class:`tweenlib.batch.FollowerBatch` holds many followers as arrays and
 moves them with whole-array numpy, the batch path for crowds. They agree to ~1e-12 (tested
@@ -55,7 +61,9 @@ import numpy as np
 
 from tweenlib._follow_core import (
     EASE_CELLS,
+    FAR_LEGS,
     KNOT_DUST,
+    MAX_PHASE,
     MODES,
     ZERO_SPEED,
     FollowPath,
@@ -64,6 +72,8 @@ from tweenlib._follow_core import (
     check_mode,
     check_path,
     ease_batch,
+    far_leg,
+    far_legs,
     heading,
     invert,
     knot_distances,
@@ -74,7 +84,7 @@ from tweenlib._follow_core import (
 )
 from tweenlib._validate import finite_array, non_negative, positive, real
 from tweenlib.tween._clock import Event, fire
-from tweenlib.tween.animation import Animation, Sink
+from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, Animation, Sink
 from tweenlib.tween.props import Writer, make_ref, set_path, watches_alive, writer_for
 from tweenlib.tween.props import check_path as check_attr
 from tweenlib.typing import EaseLike, FloatArray
@@ -87,6 +97,7 @@ Fired = list[tuple[float, Callable[[], Any]]]
 # (module globals: one lookup fewer per frame than math.floor etc.)
 _floor, _hypot, _atan2, _degrees = math.floor, math.hypot, math.atan2, math.degrees
 _INF = math.inf
+_FAR = FAR_LEGS
 
 
 def _no_target() -> None:
@@ -122,10 +133,12 @@ class PathFollower(Animation):
     - ``on_complete()`` at the end of ``"once"``; ``on_loop()`` at each lap or pingpong turn;
       ``on_point(index)`` on arriving at each interpolated point (parameter 0, 1, ..., n; on
       a closed path the wrap point is 0), in time order, once per pass, even within one
-      huge ``dt``; not for the point it starts on. On an open path in ``"loop"`` the jump
-      back fires ``on_point(n)``, ``on_loop()``, ``on_point(0)``. Callbacks run after the
-      frame's values are applied (the engine's rule). An ease that goes back and forth
-      (elastic) fires a knot on each pass, provided it is monotone on each 1/64 of a leg.
+      huge ``dt`` (up to ``MAX_REPEATS_PER_UPDATE`` legs per update in "loop" and
+      "pingpong": the module docstring); not for the point it starts on. On an open path
+      in ``"loop"`` the jump back fires ``on_point(n)``, ``on_loop()``, ``on_point(0)``.
+      Callbacks run after the frame's values are applied (the engine's rule). An ease that
+      goes back and forth (elastic) fires a knot on each pass, provided it is monotone on
+      each 1/64 of a leg.
 
     ``angle`` (degrees, the ``pygame.transform.rotate`` convention for a sprite drawn facing
     +x) is ``−degrees(atan2(dy, dx)) + angle_offset`` of the analytic tangent in the
@@ -292,7 +305,13 @@ class PathFollower(Animation):
         if v < 0.0 and self._once:
             raise ValueError(f"speed must be >= 0 in 'once' mode, got {value!r}")
         sign = self._sign if v == 0.0 else (1.0 if v > 0.0 else -1.0)  # 0 keeps the heading
-        return v, sign, (self._length / abs(v) if v != 0.0 else math.inf)
+        leg_time = self._length / abs(v) if v != 0.0 else math.inf
+        if leg_time == 0.0:  # (an inf leg_time, from a subnormal speed, just stands still)
+            raise ValueError(
+                f"speed is too large for a path of length {self._length!r}, got {value!r}: "
+                "a leg would last 0 s"
+            )
+        return v, sign, leg_time
 
     def _trip_time(self, t: float) -> float:
         """The cycle for the engine: local time of the end of "once", else endless."""
@@ -308,7 +327,11 @@ class PathFollower(Animation):
         if self._leg_time == math.inf:
             return self._phi_base
         phi = self._phi_base + self._sign * ((t - self._t_base) / self._leg_time)
-        return min(phi, 1.0) if self._once else phi
+        if self._once:
+            return min(phi, 1.0)
+        if not -_FAR < phi < _FAR:  # (a leg of subnormal seconds overflows the quotient)
+            return min(max(phi, -MAX_PHASE), MAX_PHASE)
+        return phi
 
     def _time_of(self, phi: float) -> float:
         """Local time at which the phase is ``phi`` (inverse of _phase_at while it moves)."""
@@ -323,11 +346,16 @@ class PathFollower(Animation):
             return f * self._length  # f in [0, 1]: the product stays in [0, length]
         return min(max(ease(f) * self._length, 0.0), self._length)
 
-    def _place(self, phi: float) -> None:
-        """Set the phase to ``phi`` and recompute distance, position and angle from it."""
+    def _place(self, phi: float, t: float = 0.0) -> None:
+        """Set the phase to ``phi`` (the phase at local time ``t``) and recompute distance,
+        position and angle from it; a phase of FAR_LEGS or more takes its leg's parity and
+        fraction from ``t`` by :func:`~tweenlib._follow_core.far_leg`."""
         self._phi = phi
         if phi >= 1.0 and self._once:
             k, f = 0, 1.0
+        elif not -_FAR < phi < _FAR:  # ("once" never: its phase is in [0, 1])
+            odd, f = far_leg(self._phi_base, self._sign, t - self._t_base, self._leg_time)
+            k = 1 if odd else 0
         else:
             k = _floor(phi)
             f = phi - k
@@ -450,7 +478,7 @@ class PathFollower(Animation):
         if self._plain:
             self._plain_frame(b)
             return
-        self._place(self._phase_at(b))
+        self._place(self._phase_at(b), b)
         self._time = b
 
     def _plain_frame(self, b: float) -> None:
@@ -463,8 +491,8 @@ class PathFollower(Animation):
             if lt == _INF
             else self._phi_base + self._sign * ((b - self._t_base) / lt)
         )
-        if self._once and phi >= 1.0:  # (rounding at the very end: the end point)
-            self._place(1.0)
+        if (self._once and phi >= 1.0) or not -_FAR < phi < _FAR:
+            self._place(self._phase_at(b), b)  # the very end of "once"; a far phase
             self._time = b
             return
         k = _floor(phi)
@@ -526,7 +554,7 @@ class PathFollower(Animation):
             sink.append((k0 + ks * t, len(sink), self, self._gen, fn))
 
     def _settle(self, t: float, sink: Sink) -> None:
-        self._place(self._phase_at(t))
+        self._place(self._phase_at(t), t)
         obj = self._target()
         if obj is not None:  # (not `if obj`: an empty pygame Rect is falsy)
             self._write(obj)
@@ -545,25 +573,42 @@ class PathFollower(Animation):
     # -- events -----------------------------------------------------------------------------
     def _events(self, a: float, b: float) -> Fired:
         """``(phase, callback)`` of the events crossed moving the phase from ``a`` to ``b``,
-        in time order; leg k spans [k, k + 1) going up and (k, k + 1] going down."""
+        in time order; leg k spans [k, k + 1) going up and (k, k + 1] going down. Past
+        MAX_REPEATS_PER_UPDATE leg ends, the rest of the span fires nothing (the engine's
+        cap: the work is bounded by the events, not by the span)."""
         out: Fired = []
         if self._once:
             self._knot_events(0, a, b, out)
             return out
-        while b > a:
-            k = math.floor(a)
-            hi = min(b, k + 1.0)
-            self._knot_events(k, a - k, hi - k, out)
-            if hi == k + 1.0:
-                self._boundary(hi, True, out)
-            a = hi
-        while b < a:
+        ends = 0
+        if b > a:
+            k = math.floor(a)  # (an int: a leg index stays exact past 2⁵³)
+            fa = a - k
+            while True:
+                fb = b - k
+                if fb < 1.0:
+                    self._knot_events(k, fa, fb, out)
+                    break
+                self._knot_events(k, fa, 1.0, out)
+                self._boundary(float(k + 1), True, out)
+                ends += 1
+                if fb == 1.0 or ends == MAX_REPEATS_PER_UPDATE:
+                    break
+                k, fa = k + 1, 0.0
+        elif b < a:
             k = math.ceil(a) - 1
-            lo = max(b, float(k))
-            self._knot_events(k, a - k, lo - k, out)
-            if lo == k:
-                self._boundary(lo, False, out)
-            a = lo
+            fa = a - k
+            while True:
+                fb = b - k
+                if fb > 0.0:
+                    self._knot_events(k, fa, fb, out)
+                    break
+                self._knot_events(k, fa, 0.0, out)
+                self._boundary(float(k), False, out)
+                ends += 1
+                if fb == 0.0 or ends == MAX_REPEATS_PER_UPDATE:
+                    break
+                k, fa = k - 1, 1.0
         return out
 
     def _knot_events(self, k: int, fa: float, fb: float, out: Fired) -> None:
@@ -746,12 +791,18 @@ class PathFollower(Animation):
         if (dt < 0.0).any():
             raise ValueError(f"dts must be >= 0, got {float(dt[dt < 0.0].flat[0])!r}")
         rate = 0.0 if self._killed or self._finished else self._rate
-        t = np.clip(self._time + dt * rate, 0.0, self._total)
-        if self._leg_time == math.inf:
-            phi = np.full_like(t, self._phi_base)
-        else:
-            phi = self._phi_base + self._sign * ((t - self._t_base) / self._leg_time)
+        with np.errstate(over="ignore"):  # a time past the largest float is clipped to it
+            t = np.clip(self._time + dt * rate, 0.0, min(self._total, MAX_PHASE))
+            if self._leg_time == math.inf:
+                phi = np.full_like(t, self._phi_base)
+            else:
+                phi = self._phi_base + self._sign * ((t - self._t_base) / self._leg_time)
+            phi = np.clip(phi, -MAX_PHASE, MAX_PHASE)
         f = leg_fractions(phi, t >= self._total, self._mode)
+        far = ~(np.abs(phi) < _FAR)
+        if not self._once and far.any():  # as _place: the leg from an exact remainder
+            odd, g = far_legs(self._phi_base, self._sign, t[far] - self._t_base, self._leg_time)
+            f[far] = np.where(odd, 1.0 - g, g) if self._pingpong else g
         if self._ease is not None:
             f = ease_batch(self._ease, f)
         L = self._length

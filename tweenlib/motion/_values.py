@@ -8,7 +8,7 @@ products and lengths. Each is written once per kind of value:
 - ``SEQ``: a ``tuple`` or ``list`` of reals, held as a tuple of floats and handed back as the
   kind it came in as.
 - ``ARR``: an ``ndarray``, held as float64 (the batch path: whole-array numpy). Points are
-  rows (DESIGN.md): lengths are taken along the last axis, so ``n`` scalars are shape
+  rows: lengths are taken along the last axis, so ``n`` scalars are shape
   ``(n, 1)`` and a 1-D array is one vector. A 0-d array counts as a number.
 - ``OBJ``: any other iterable of reals with ``+``, ``-`` and ``* float`` (``pygame.Vector2``),
   kept as is; its own operators do the work, so the type survives.
