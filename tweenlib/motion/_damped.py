@@ -41,6 +41,13 @@ def flow(alpha: float, omega0_sq: float, beta_sq: float, t: float) -> Coefficien
     if beta_sq < 0.0:  # under-damped
         wd = math.sqrt(-beta_sq)
         e = math.exp(-alpha * t)
+        if wd * t == math.inf:  # no float phase: decayed to nothing, or refused
+            if e == 0.0:
+                return 0.0, 0.0, 0.0, 0.0
+            raise ValueError(
+                f"dt={t!r} is too long for a spring ringing at {wd!r} rad/s: its phase "
+                "overflows the float range"
+            )
         ec = e * math.cos(wd * t)
         es = e * math.sin(wd * t) / wd
         return ec + alpha * es, es, -omega0_sq * es, ec - alpha * es
@@ -62,11 +69,13 @@ def critical_flow(omega: float, t: float) -> Coefficients:
     """``flow`` for ``α = ω₀ = ω`` (SmoothDamp), with the common factor written once."""
     e = math.exp(-omega * t)
     es = t * e
-    return e + omega * es, es, -omega * omega * es, e - omega * es
+    w_es = omega * es  # ωt·e^{−ωt} <= 1/e: ω²·es as ω·(ω·es) overflows only if it must
+    return e + w_es, es, -omega * w_es, e - w_es
 
 
 def critical_flow_array(omega: float, t: Any) -> tuple[Any, Any, Any, Any]:
     """``critical_flow`` for an array of step times (one per row)."""
     e = np.exp(-omega * t)
     es = t * e
-    return e + omega * es, es, -omega * omega * es, e - omega * es
+    w_es = omega * es
+    return e + w_es, es, -omega * w_es, e - w_es

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tweenlib._validate import _short, finite_array, non_negative, real
+from tweenlib._validate import _short, finite_array, non_negative, positive, real
 
 NUM, SEQ, ARR, OBJ = "num", "seq", "arr", "obj"
 
@@ -214,3 +214,92 @@ def same(kind: str, a: Any, b: Any) -> Any:
     if kind == OBJ:
         return all(p == q for p, q in zip(a, b, strict=True))
     return a == b
+
+
+#: The largest finite float.
+MAX = 1.7976931348623157e308
+
+
+def time_scale(name: str, value: Any, numerator: float) -> float:
+    """``value`` > 0 such that the rate ``numerator / value`` is a finite float (a time
+    scale below that has no float rate: its exact formulas lose their meaning)."""
+    x = positive(name, value)
+    if numerator / x == _INF:
+        raise ValueError(
+            f"{name} must be at least {numerator / MAX!r} ({numerator} / {name} must be a "
+            f"finite rate), got {value!r}"
+        )
+    return x
+
+
+def finite(kind: str, value: Any) -> bool:
+    """Whether every component of a held value is finite."""
+    if kind == NUM:
+        return bool(-_INF < value < _INF)
+    if kind == ARR:
+        return bool(np.isfinite(value).all())
+    return all(-_INF < float(c) < _INF for c in value)
+
+
+def refuse_overflow(dt: float, target: Any) -> ValueError:
+    """The error of a step whose exact result lies past the float range."""
+    return ValueError(
+        f"the step of dt={dt!r} toward target={_short(target)} would carry the value or its "
+        f"velocity past the float range (±{MAX!r}); nothing was changed"
+    )
+
+
+def halve(kind: str, value: Any) -> Any:
+    """``value / 2``, exact (the motions are linear: half the state steps to half the result)."""
+    return scale(kind, 0.5, value)
+
+
+def clamp(kind: str, value: Any) -> Any:
+    """``value`` with each component clamped to ±MAX (a rate past the float range)."""
+    if kind == NUM:
+        return min(max(value, -MAX), MAX)
+    if kind == ARR:
+        out: Any = np.clip(value, -MAX, MAX)
+        return out
+    if kind == SEQ:
+        return tuple(min(max(c, -MAX), MAX) for c in value)
+    return type(value)(*(min(max(float(c), -MAX), MAX) for c in value))
+
+
+def toward(kind: str, x: Any, g: Any) -> tuple[Any, float]:
+    """``(u, n)``: the unit vector from ``x`` to ``g`` and the distance (inf past the float
+    range), for one vector whose difference or length overflows: taken from the halves
+    ``g/2 − x/2`` (always finite) scaled by their largest component, the textbook way to
+    take a norm without overflow."""
+    half = [0.5 * float(q) - 0.5 * float(p) for p, q in zip(x, g, strict=True)]
+    top = max(abs(c) for c in half)
+    if top == 0.0:
+        return zero(kind, x), 0.0
+    u = [c / top for c in half]
+    n = math.hypot(*u)  # in [1, √dim]
+    unit: Any = tuple(c / n for c in u)
+    return (type(x)(*unit) if kind == OBJ else unit), 2.0 * top * n
+
+
+def per_second(kind: str, dx: Any, dt: float) -> Any:
+    """``dx / dt`` per component, clamped to ±MAX: a mean velocity past the float range
+    (an overflowed ``dx``, a subnormal ``dt``) reads as the largest float."""
+    if kind == NUM:
+        return min(max(dx / dt, -MAX), MAX)
+    if kind == ARR:
+        with np.errstate(over="ignore"):
+            out: Any = np.clip(dx / dt, -MAX, MAX)
+        return out
+    comps = tuple(min(max(float(c) / dt, -MAX), MAX) for c in dx)
+    return comps if kind == SEQ else type(dx)(*comps)
+
+
+def shortest_arc(x: float, g: float, degrees: bool) -> float:
+    """``shortest_angle(x, g)`` for floats whose difference may overflow: then of their
+    remainders by one turn (fmod is exact, so the turn between them is the same)."""
+    from tweenlib.interpolate import shortest_angle
+
+    if -_INF < g - x < _INF:
+        return shortest_angle(x, g, degrees=degrees)
+    turn = 360.0 if degrees else math.tau
+    return shortest_angle(math.fmod(x, turn), math.fmod(g, turn), degrees=degrees)

@@ -77,14 +77,30 @@ def approach(
 def _approach(current: Any, target: Any, step: float, r: float) -> Any:
     if isinstance(current, np.ndarray) or isinstance(target, np.ndarray):
         x, g = finite_array("current", current), finite_array("target", target)
-        return x.copy() if step == 0.0 else g + (x - g) * r
+        if step == 0.0:
+            return x.copy()
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = g + (x - g) * r
+        if not np.isfinite(out).all():  # x − g overflowed: the same formula on the halves
+            out = 2.0 * (0.5 * g + (0.5 * x - 0.5 * g) * r)
+        return out
     kind = _arith_kind(current)
     if kind is None:  # no arithmetic of its own: the registered interpolator blends it
         return current if step == 0.0 else interpolate(current, target, 1.0 - r)
     x = vals.check("current", current)
     g = vals.check("target", target, kind, x)
-    out = x if step == 0.0 else vals.shift(kind, g, r, vals.sub(kind, x, g))
+    out = x if step == 0.0 else _toward(kind, x, g, r)
     return vals.export(kind, out, isinstance(current, list))
+
+
+def _toward(kind: str, x: Any, g: Any, r: float) -> Any:
+    """``g + (x − g)·r``; where ``x − g`` overflows, twice that of the halves (exact
+    scaling: the same bits), which lies between ``x`` and ``g`` and so is finite."""
+    out = vals.shift(kind, g, r, vals.sub(kind, x, g))
+    if vals.finite(kind, out):
+        return out
+    hx, hg = vals.halve(kind, x), vals.halve(kind, g)
+    return vals.scale(kind, 2.0, vals.shift(kind, hg, r, vals.sub(kind, hx, hg)))
 
 
 def _arith_kind(value: Any) -> str | None:
@@ -119,7 +135,7 @@ def approach_angle(
         ends = xs + shortest_angle(xs, finite_array("target", target), degrees=degrees)
         return xs.copy() if step == 0.0 else ends + (xs - ends) * r
     x, g = real("current", current), real("target", target)
-    end = x + shortest_angle(x, g, degrees=degrees)
+    end = x + vals.shortest_arc(x, g, degrees)
     return x if step == 0.0 else end + (x - end) * r
 
 
@@ -142,7 +158,7 @@ class Approach:
     def __init__(
         self, value: Any, half_life: float, *, space: str | None = None, hue: str = "shorter"
     ) -> None:
-        self._h = positive("half_life", half_life)
+        self._h = vals.time_scale("half_life", half_life, _LN2)  # a finite velocity rate
         self._hue, self._proto = hue, None  # _proto: the colour whose kind the output takes
         self._x: Any
         self._g: Any
@@ -178,14 +194,16 @@ class Approach:
 
     @property
     def velocity(self) -> Any:
-        """``(ln 2 / half_life)·(target − value)``; colours: per RGBA channel, as floats."""
+        """``(ln 2 / half_life)·(target − value)``; colours: per RGBA channel, as floats. A
+        component past the float range reads as ±1.8e308."""
         rate, x, g = _LN2 / self._h, self._x, self._g
         if isinstance(x, np.ndarray) or isinstance(g, np.ndarray):
-            return rate * (np.asarray(g, dtype=np.float64) - x)
+            with np.errstate(over="ignore"):
+                return vals.clamp(vals.ARR, rate * (np.asarray(g, dtype=np.float64) - x))
         kind = vals.SEQ if self._proto is not None else _arith_kind(x)
         if kind is None:  # another interpolable type: nothing to subtract
             return None
-        gap = vals.scale(kind, rate, vals.sub(kind, g, x))
+        gap = vals.clamp(kind, vals.scale(kind, rate, vals.sub(kind, g, x)))
         return vals.export(kind, gap, kind == vals.SEQ and isinstance(x, list))
 
     def step(self, dt: float, target: Any) -> Any:

@@ -46,8 +46,11 @@ def move_toward(current: Any, target: Any, max_delta: float) -> Any:
     g = vals.check("target", target, kind, x)
     d = vals.sub(kind, g, x)
     n = vals.norm(kind, d)
-    if kind == vals.NUM:
+    if kind == vals.NUM:  # (an overflowed d still has its sign)
         out = g if n <= m else x + math.copysign(m, d)
+    elif n == math.inf:  # d or its length overflowed: step along the unit vector
+        u, n = vals.toward(kind, x, g)
+        out = g if n <= m else vals.shift(kind, x, m, u)
     else:
         out = g if n <= m else vals.shift(kind, x, m / n, d)
     return vals.export(kind, out, isinstance(current, list))
@@ -62,9 +65,20 @@ def _move_rows(current: Any, target: Any, m: float) -> Any:
         raise ValueError(
             f"current and target must broadcast, got shapes {x.shape} and {g.shape}"
         ) from None
-    d = g - x
-    n = np.sqrt(np.sum(d * d, axis=-1, keepdims=True))
-    return np.where(n <= m, g, x + d * (m / np.where(n > 0.0, n, 1.0)))
+    with np.errstate(over="ignore", invalid="ignore"):  # rows past the float range: below
+        d = g - x
+        n = np.sqrt(np.sum(d * d, axis=-1, keepdims=True))
+        out = np.where(n <= m, g, x + d * (m / np.where(n > 0.0, n, 1.0)))
+    far = np.isinf(n[..., 0])
+    if far.any():  # d or d·d overflowed: the halves, scaled by their largest component
+        half = 0.5 * g[far] - 0.5 * x[far]
+        top = np.max(np.abs(half), axis=-1, keepdims=True)
+        u = half / top
+        norm = np.sqrt(np.sum(u * u, axis=-1, keepdims=True))
+        with np.errstate(over="ignore"):
+            reach = 2.0 * top * norm  # may be inf: then it is out of reach
+        out[far] = np.where(reach <= m, g[far], x[far] + (u / norm) * m)
+    return out
 
 
 def move_toward_angle(current: Any, target: Any, max_delta: float, degrees: bool = False) -> Any:
@@ -84,7 +98,7 @@ def move_toward_angle(current: Any, target: Any, max_delta: float, degrees: bool
         d = shortest_angle(x, g, degrees=degrees)
         return np.where(np.abs(d) <= m, g, x + np.copysign(m, d))
     x, g = real("current", current), real("target", target)
-    d = shortest_angle(x, g, degrees=degrees)
+    d = vals.shortest_arc(x, g, degrees)
     return g if abs(d) <= m else x + math.copysign(m, d)
 
 
@@ -118,7 +132,8 @@ class MoveToward:
 
     @property
     def velocity(self) -> Any:
-        """The mean velocity of the last step, ``Δvalue / dt`` (zero before any, or dt = 0)."""
+        """The mean velocity of the last step, ``Δvalue / dt`` (zero before any, or dt = 0);
+        a component past the float range reads as ±1.8e308."""
         return vals.export(self._kind, self._v, self._as_list)
 
     def step(self, dt: float, target: Any) -> Any:
@@ -133,7 +148,10 @@ class MoveToward:
             x0, d = self._x, target - self._x
             reach = self._rate * dt
             x = target if abs(d) <= reach else x0 + math.copysign(reach, d)
-            self._x, self._g, self._v = x, target, (x - x0) / dt
+            v = (x - x0) / dt
+            if not -1e309 < v < 1e309:  # past the float range: the largest float
+                v = math.copysign(vals.MAX, v)
+            self._x, self._g, self._v = x, target, v
             return x
         dt = vals.check_dt(dt)
         kind = self._kind
@@ -141,7 +159,7 @@ class MoveToward:
         reach = min(self._rate * dt, sys.float_info.max)  # a huge rate·dt may overflow to inf
         x = vals.check("value", move_toward(self._x, g, reach), kind, self._x)
         dx = vals.sub(kind, x, self._x)
-        self._v = vals.scale(kind, 1.0 / dt, dx) if dt > 0.0 else vals.zero(kind, x)
+        self._v = vals.per_second(kind, dx, dt) if dt > 0.0 else vals.zero(kind, x)
         self._x, self._g = x, g
         return vals.export(kind, x, self._as_list)
 

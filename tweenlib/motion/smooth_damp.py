@@ -80,7 +80,7 @@ class SmoothDamp:
     def __init__(
         self, value: Any, smooth_time: float, max_speed: float = _INF, *, velocity: Any = None
     ) -> None:
-        st = positive("smooth_time", smooth_time)
+        st = vals.time_scale("smooth_time", smooth_time, 2.0)  # ω = 2 / smooth_time finite
         top = _INF if max_speed == _INF else positive("max_speed", max_speed)
         kind = vals.kind_of("value", value)
         x = vals.check("value", value)
@@ -137,10 +137,11 @@ class SmoothDamp:
             c2 = v + w * y
             e = math.exp(-w * dt)
             es = dt * e  # t·e^{−ωt} as one factor: no inf·0 for a huge dt
-            self._x = x = target + y * e + c2 * es
-            self._v = v * e - w * c2 * es
-            self._g = target
-            return x
+            x = target + y * e + c2 * es
+            v = v * e - w * c2 * es
+            if -1e309 < x + v < 1e309:  # (an overflowed product: the general path below)
+                self._x, self._v, self._g = x, v, target
+                return x
         return self._update(vals.check_dt(dt), target)
 
     step = update
@@ -154,7 +155,10 @@ class SmoothDamp:
         if self._limit < _INF:
             far, u = self._aim(g, far, u)
         advance = self._advance_rows if kind == vals.ARR else self._advance_one
-        x, v, far = advance(dt, g, far, u)
+        with np.errstate(over="ignore", invalid="ignore"):  # checked just below
+            x, v, far = advance(dt, g, far, u)
+        if not (vals.finite(kind, x) and vals.finite(kind, v)):
+            raise vals.refuse_overflow(dt, target)
         self._x, self._v, self._g, self._far, self._dir = x, v, g, far, u
         return vals.export(kind, x, self._as_list)
 
@@ -187,9 +191,7 @@ class SmoothDamp:
             x, v = self._far_flow(x, v, u, t_far)
             rest = dt - t_far
         if not far:
-            a11, a12, a21, a22 = critical_flow(w, rest)
-            y = vals.sub(kind, x, g)
-            x, v = vals.affine(kind, g, a11, y, a12, v), vals.comb(kind, a21, y, a22, v)
+            x, v = _near(kind, critical_flow(w, rest), x, v, g)
         return x, v, far
 
     def _far_flow(self, x: Any, v: Any, u: Any, t: Any) -> tuple[Any, Any]:
@@ -236,6 +238,21 @@ class SmoothDamp:
             f"SmoothDamp(value={self.value!r}, smooth_time={self._smooth_time!r}, "
             f"max_speed={self._max_speed!r}, velocity={self.velocity!r})"
         )
+
+
+def _near(kind: str, flow: Any, x: Any, v: Any, g: Any) -> tuple[Any, Any]:
+    """The near phase's linear step; where ``x − g`` or a product overflows, twice the step
+    of the halved state (the flow is linear: exact scaling, the same bits)."""
+    a11, a12, a21, a22 = flow
+    y = vals.sub(kind, x, g)
+    x1, v1 = vals.affine(kind, g, a11, y, a12, v), vals.comb(kind, a21, y, a22, v)
+    if vals.finite(kind, x1) and vals.finite(kind, v1):
+        return x1, v1
+    hx, hv, hg = vals.halve(kind, x), vals.halve(kind, v), vals.halve(kind, g)
+    y = vals.sub(kind, hx, hg)
+    x1 = vals.affine(kind, hg, a11, y, a12, hv)
+    v1 = vals.comb(kind, a21, y, a22, hv)
+    return vals.scale(kind, 2.0, x1), vals.scale(kind, 2.0, v1)
 
 
 def _gap(excess: Any, along: Any, top: float, a: float, t: float) -> Any:

@@ -19,12 +19,16 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from tweenlib._validate import non_negative, positive
 from tweenlib.motion import _values as vals
 from tweenlib.motion._damped import Coefficients, flow
 
 #: The root of ``(1 + x)·e^{−x} = 1/2``: ``ω·half_life`` of a critically damped spring.
 CRITICAL_HALF_LIFE_OMEGA = 1.6783469900166608
+
+_INF = math.inf
 
 
 class Spring:
@@ -65,7 +69,17 @@ class Spring:
         self._k, self._c, self._m = k, c, m
         alpha = c / (2.0 * m)
         # β² from the discriminant c² − 4km: exactly 0 for a critical spring built from ω.
-        self._coef = (alpha, k / m, (c * c - 4.0 * k * m) / (4.0 * m * m))
+        den = 4.0 * m * m
+        beta_sq = (c * c - 4.0 * k * m) / den if den > 0.0 else _INF
+        if not -_INF < beta_sq < _INF:  # c², km or m² overflowed (or underflowed to 0)
+            w0 = math.sqrt(k / m)
+            beta_sq = (alpha - w0) * (alpha + w0)
+        if not (alpha < _INF and k / m < _INF and -_INF < beta_sq < _INF):
+            raise ValueError(
+                "stiffness, damping and mass must give finite rates c / 2m, k / m and "
+                f"α² − k / m, got stiffness={stiffness!r}, damping={damping!r}, mass={mass!r}"
+            )
+        self._coef = (alpha, k / m, beta_sq)
         self._last: tuple[float, Coefficients] = (0.0, (1.0, 0.0, 0.0, 1.0))
 
     @classmethod
@@ -77,6 +91,11 @@ class Spring:
         ``ω = CRITICAL_HALF_LIFE_OMEGA / half_life``, ``k = ω²``, ``c = 2ω``.
         """
         omega = CRITICAL_HALF_LIFE_OMEGA / positive("half_life", half_life)
+        if not 0.0 < omega * omega < _INF:  # k = ω² must be a positive float
+            raise ValueError(
+                "half_life must give a stiffness (1.678 / half_life)² that is a positive "
+                f"finite float (about 1.3e-154 <= half_life <= 7.5e161), got {half_life!r}"
+            )
         return cls(value, target, omega * omega, 2.0 * omega, 1.0, velocity=velocity)
 
     @property
@@ -124,19 +143,20 @@ class Spring:
             a11, a12, a21, a22 = self._flow(dt)  # the scalar path, inlined
             y, v = self._x - self._g, self._v
             x = self._g + a11 * y + a12 * v
-            self._x, self._v = x, a21 * y + a22 * v
-            return x
+            v = a21 * y + a22 * v
+            if -1e309 < x + v < 1e309:  # (an overflowed product: the general path below)
+                self._x, self._v = x, v
+                return x
         dt = vals.check_dt(dt)
         if dt == 0.0:  # exactly nothing: g + (x − g) need not round back to x
             return vals.export(self._kind, self._x, self._as_list)
-        a11, a12, a21, a22 = self._flow(dt)
-        kind, g = self._kind, self._g
-        y = vals.sub(kind, self._x, g)
-        self._x, self._v = (
-            vals.affine(kind, g, a11, y, a12, self._v),
-            vals.comb(kind, a21, y, a22, self._v),
-        )
-        return vals.export(kind, self._x, self._as_list)
+        kind = self._kind
+        with np.errstate(over="ignore", invalid="ignore"):  # checked just below
+            x, v = _step(kind, self._flow(dt), self._x, self._v, self._g)
+        if not (vals.finite(kind, x) and vals.finite(kind, v)):
+            raise vals.refuse_overflow(dt, self.target)
+        self._x, self._v = x, v
+        return vals.export(kind, x, self._as_list)
 
     def _flow(self, dt: float) -> Coefficients:
         """The flow over ``dt``, kept for the next call: games mostly repeat one frame time."""
@@ -181,3 +201,17 @@ class Spring:
             f"Spring(value={self.value!r}, target={self.target!r}, stiffness={self._k!r}, "
             f"damping={self._c!r}, mass={self._m!r}, velocity={self.velocity!r})"
         )
+
+
+def _step(kind: str, flow: Coefficients, x: Any, v: Any, g: Any) -> tuple[Any, Any]:
+    """The flow applied to the state; where ``x − g`` or a product overflows, twice the
+    step of the halved state (the flow is linear: exact scaling, the same bits)."""
+    a11, a12, a21, a22 = flow
+    y = vals.sub(kind, x, g)
+    x1, v1 = vals.affine(kind, g, a11, y, a12, v), vals.comb(kind, a21, y, a22, v)
+    if vals.finite(kind, x1) and vals.finite(kind, v1):
+        return x1, v1
+    hx, hv, hg = vals.halve(kind, x), vals.halve(kind, v), vals.halve(kind, g)
+    y = vals.sub(kind, hx, hg)
+    x1, v1 = vals.affine(kind, hg, a11, y, a12, hv), vals.comb(kind, a21, y, a22, hv)
+    return vals.scale(kind, 2.0, x1), vals.scale(kind, 2.0, v1)
