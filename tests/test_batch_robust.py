@@ -188,7 +188,9 @@ def test_loop_counts_of_tiny_forever_loops_are_capped_not_overflowed() -> None:
     engine's on_repeat), never the -2**63 of a float→int overflow."""
     batch = TweenBatch()
     row = batch.add(0.0, 1.0, 1e-300, repeat=-1)
-    finite = batch.add(0.0, 1.0, 1e-3, repeat=10**30)
+    finite = batch.add(0.0, 1.0, 1e-3, repeat=2**53)  # the most repeats an engine takes
+    with pytest.raises(ValueError, match=r"repeat must be <= 2\*\*53"):
+        batch.add(0.0, 1.0, 1e-3, repeat=10**30)
     batch.update(1.0)
     assert batch.looped.tolist() == [row, finite]
     assert batch.loop_counts.tolist() == [MAX_REPEATS_PER_UPDATE, 1000]
