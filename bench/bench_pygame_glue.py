@@ -7,8 +7,8 @@ Measured side by side in the same run on an off-screen 960x600 ``Surface`` (SDL 
   spaced by arc length through one ``sample()`` call (kept for a curve drawn again; the
   *new curve* row clears that cache every call, as for a curve being edited) — against the
   hand loop ``pygame.draw.aalines(surface, colour, True, [track(t) for t in ts])`` with the
-  same number of points evenly spaced in ``t`` (the scalar path per point; what the seed's
-  code does), and
+  same number of points evenly spaced in ``t`` (the scalar path per point; the plain
+  hand-written loop), and
   against ``aalines`` on a precomputed point list (the drawing alone, a floor). With every
   overlay on (knots, handles, tangents) for scale.
 - *RotatingSprite*: a 48x24 ship turned by a new angle every frame (``sprite.angle = a``)

@@ -72,7 +72,7 @@ class Slider:
 
 
 class Knob(Slider):
-    """The talk's knob ``t`` on [0, 1]: it sweeps back and forth until grabbed.
+    """The blend knob ``t`` on [0, 1]: it sweeps back and forth until grabbed.
 
     The sweep is ``t = (1 − cos(2πτ/period)) / 2`` of the scene time ``τ``: slow at the ends
     so the endpoints are seen. Space toggles the sweep.

@@ -1,4 +1,4 @@
-"""Scene 3, Bezier construction: linear, quadratic and cubic built from lerps, as in the talk.
+"""Scene 3, Bezier construction: linear, quadratic and cubic built from lerps (de Casteljau).
 
 With ``s = 1 − t`` and one knob ``t`` for every lerp at once:
 

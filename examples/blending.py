@@ -1,8 +1,8 @@
 """Scene 1, blending: the knob t, two values and their lerp, and red→green in five spaces.
 
 ``lerp(a, b, t) = (1 − t)·a + t·b`` for numbers and points; colours blended the same way but
-inside a colour space. In plain sRGB the middle of red→green is the talk's swampy olive
-(128, 128, 0); linear light, HSV and OKLab each fix it their own way.
+inside a colour space. In plain sRGB the middle of red→green is a dull olive (128, 128, 0),
+because sRGB values are gamma-encoded; linear light, HSV and OKLab each fix it their own way.
 
 Run: ``python -m examples.blending``.
 """

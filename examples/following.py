@@ -13,9 +13,9 @@ every frame, so they never blur or drift.
 - a tinted ship goes back and forth (``mode="pingpong"``), counting turns (``on_loop``);
 - on the open wave (``assets/wave.json``, knots bunched and spread) the coin moves by raw
   ``spline_t = n·τ/period`` and the marker by distance over the same period: the coin crawls
-  where the knots bunch and races where they spread — the talk's non-uniform speed. Ticks
-  above the wave (raw ``spline_t``) and below it (distance) mark where each runner is at
-  equal steps of time.
+  where the knots bunch and races where they spread (speed in raw ``spline_t`` is not
+  uniform). Ticks above the wave (raw ``spline_t``) and below it (distance) mark where each
+  runner is at equal steps of time.
 
 Run: ``python -m examples.following``.
 """

@@ -132,7 +132,7 @@ def test_blend_with_one_full_weight_is_exact(values: list[float], data: st.DataO
 
 
 def test_blend_values_and_kinds() -> None:
-    """The talk's 35 % / 65 % blend, tuples, arrays and vectors."""
+    """A 35 % / 65 % blend of numbers, tuples, arrays and vectors."""
     assert blend([0.0, 100.0], [0.35, 0.65]) == pytest.approx(65.0)
     assert blend([(0, 0), (10, 10), (20, 0)], [0.25, 0.5, 0.25]) == (10.0, 5.0)
     out = blend([np.zeros(2), np.ones(2)], [0.5, 0.5])

@@ -1,4 +1,4 @@
-"""Catmull-Rom, Cardinal, Kochanek–Bartels: the talk's velocities, TCB conventions, ends."""
+"""Catmull-Rom, Cardinal, Kochanek–Bartels: velocities, TCB conventions, ends."""
 
 from __future__ import annotations
 
@@ -70,7 +70,7 @@ def test_continuity_plus_one_puffs_out() -> None:
 
 
 def test_positive_bias_leans_toward_the_point_before() -> None:
-    """B = +1: both velocities are the chord from the point before (the talk's sign)."""
+    """B = +1: both velocities are the chord from the point before (Kochanek & Bartels' sign)."""
     P = np.array([[-1.0, 0.0], [0.0, 0.0], [0.0, 1.0]])
     z = _zeros(3)
     out, inc = kb_velocities(P, z, z, np.full(3, 1.0))
@@ -209,7 +209,7 @@ def test_closed_splines_pass_through_every_point_and_wrap(pts: list, alpha: floa
 
 
 @given(points(2, min_size=3))
-def test_interior_velocity_is_the_talks_formula(pts: list) -> None:
+def test_interior_velocity_is_the_catmull_rom_formula(pts: list) -> None:
     """velocity(N) = (P[N+1] − P[N−1]) / 2 at every interior point (uniform)."""
     c = CatmullRom(pts)
     P = np.array(pts)
@@ -235,7 +235,7 @@ def test_kochanek_bartels_zero_is_catmull_rom_exactly(pts: list, alpha: float, e
 
 @given(points(2, min_size=2), alphas)
 def test_cardinal_tension_one_stops_at_every_point(pts: list, alpha: float) -> None:
-    """tension = 1: zero velocity at every point (the talk's last Cardinal slide)."""
+    """tension = 1: zero velocity at every point."""
     c = Cardinal(pts, tension=1.0, alpha=alpha)
     for i in range(len(pts)):
         assert not any(c.velocity(float(i)))
@@ -258,7 +258,7 @@ def test_clamped_ends_take_the_given_velocities() -> None:
 
 
 def test_zero_ends_stop_and_reflect_ends_do_not() -> None:
-    """ends='zero' starts at rest (the talk); 'reflect' leaves along the first chord."""
+    """ends='zero' starts at rest; 'reflect' leaves along the first chord."""
     assert CatmullRom(REF).velocity(0.0) == (0.0, 0.0)
     assert CatmullRom(REF, ends="reflect").velocity(0.0) == (1.0, 3.0)
 

@@ -71,7 +71,7 @@ def _premultiplied(c: Any) -> Any:
 
 
 def test_red_to_green_in_hsv_is_exactly_yellow_at_half() -> None:
-    """The talk's fix for the swampy blend: HSV midpoint of red and green is (255, 255, 0)."""
+    """The fix for the dull olive sRGB middle: HSV midpoint of red and green is (255, 255, 0)."""
     assert lerp_color((255, 0, 0), (0, 255, 0), 0.5) == (255, 255, 0)
     assert lerp_color((255.0, 0.0, 0.0), (0.0, 255.0, 0.0), 0.5) == (255.0, 255.0, 0.0)
     assert lerp_color((255, 0, 0), (0, 255, 0), 0.5, space="rgb") == (128, 128, 0)

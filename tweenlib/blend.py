@@ -1,4 +1,4 @@
-"""Blending: the knob maths of the talk (``lerp``, ``inverse_lerp``, ``remap``, ``blend``).
+"""Blending: the knob maths (``lerp``, ``inverse_lerp``, ``remap``, ``blend``).
 
 ``lerp(a, b, t) = (1 - t) * a + t * b`` — "s of A and t of B" with ``s = 1 - t``. Written in
 this form (not ``a + t * (b - a)``) because it is exact at both ends: at ``t = 0`` it gives
@@ -165,7 +165,7 @@ WEIGHT_TOLERANCE = 1e-9
 def blend(values: Sequence[Any], weights: Sequence[float]) -> Any:
     """Weighted blend ``Σ wᵢ·vᵢ`` of N values; the weights must sum to 1 (within 1e-9).
 
-    The talk's ``s*A + t*B`` for any number of values. Values are numbers, equal-length
+    ``lerp``'s ``s*A + t*B`` for any number of values. Values are numbers, equal-length
     tuples/lists (the kind of the first back), arrays, or objects with ``+`` and scalar ``*``.
 
     >>> blend([0.0, 10.0, 20.0], [0.25, 0.5, 0.25])

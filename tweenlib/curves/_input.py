@@ -2,7 +2,7 @@
 
 Points arrive as sequences, ``(n, dim)`` arrays or vector objects such as ``pygame.Vector2``
 (converted with ``tuple(p)``; pygame is never imported). Every check names the argument and
-shows the offending value, as DESIGN.md asks.
+shows the offending value (docs/architecture.md, "Checks").
 """
 
 from __future__ import annotations

@@ -6,9 +6,10 @@ validation, no public promises. A piecewise polynomial of ``n_seg`` segments, ea
 
     P_i(u) = Σ_k coef[i, k] · u**k,   u in [0, 1]   (power basis, lowest power first).
 
-Two evaluation paths share it (DESIGN.md): the scalar path reads per-segment flat tuples
-``flat[d * (deg + 1) + k] = coef[i, k, d]`` with a generated Horner function, pure Python; the
-batch path runs the same Horner steps on whole arrays, so both give the same bits.
+Two evaluation paths share it (docs/architecture.md, "Two evaluation paths"): the scalar
+path reads per-segment flat tuples ``flat[d * (deg + 1) + k] = coef[i, k, d]`` with a
+generated Horner function, pure Python; the batch path runs the same Horner steps on whole
+arrays, so both give the same bits.
 
 Bezier control points convert by the Bernstein expansion
 ``coef_k = C(n, k) Σ_{j<=k} (-1)**(k-j) C(k, j) P_j`` (Farin, *Curves and Surfaces for CAGD*,

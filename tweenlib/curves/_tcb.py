@@ -57,7 +57,7 @@ def _uniform(Q: FloatArray, k: FloatArray, a: FloatArray, b: FloatArray) -> Floa
     """``k·(a·d0 + b·d1)/2`` on the padded points ``Q``, for every interior row.
 
     Written as ``k·(((a+b)/2)·S + ((a−b)/2)·(d0 − d1))/2`` with ``S = P[i+1] − P[i−1]``:
-    the same number in exact arithmetic, and at ``a = b = 1`` it is the talk's ``S/2`` to
+    the same number in exact arithmetic, and at ``a = b = 1`` it is Catmull-Rom's ``S/2`` to
     the last bit (so T = C = B = 0 is Catmull-Rom exactly, and T alone is Cardinal).
     """
     d0 = Q[1:-1] - Q[:-2]

@@ -13,7 +13,7 @@ with ``coef`` of shape ``(n_seg, degree + 1, dim)`` (``P_i(u) = Σ_k coef[i, k] 
 Higher-level hooks: :meth:`HermiteSpline._init_hermite <tweenlib.curves.hermite.HermiteSpline>`
 and :meth:`BezierSpline._init_segments <tweenlib.curves.bezier.BezierSpline>`.
 
-Parameters (DESIGN.md): a Curve takes ``t`` in [0, 1]; a Spline of n segments takes
+Parameters: a Curve takes ``t`` in [0, 1]; a Spline of n segments takes
 ``spline_t`` in [0, n], segment ``i = floor(spline_t)`` (the last one at ``spline_t == n``),
 ``local_t = spline_t − i``. Open splines raise ``ValueError`` beyond 1e-9 outside and snap
 the dust; closed splines wrap modulo n. Every method takes a float (scalar path: pure Python,
@@ -519,7 +519,7 @@ class Spline(_Piecewise):
         Derivative r of both sides must agree within ``rtol × size``, where size is the
         larger of the two segments' Σ_k |c_k| over the derivative's power coefficients (the
         scale its rounding error is relative to; at least 1e-280).
-        The talk's poor (C0), good (C1) and excellent (C2) continuity.
+        C0: the segments meet; C1: velocities agree too; C2: accelerations too.
 
         >>> from tweenlib.curves import HermiteSpline
         >>> HermiteSpline([(0, 0), (1, 0), (2, 1)], [(1, 0), (1, 0), (0, 1)]).continuity()

@@ -1,8 +1,8 @@
 """Bezier curves of any degree and Bezier splines (chains of them).
 
-A Bezier curve of degree n with control points P_0..P_n is, as the talk builds it, a blend of
-blends: de Casteljau's recursion ``P_j^(r) = (1 − t) P_j^(r−1) + t P_{j+1}^(r−1)`` ends in
-the point ``P_0^(n)``. Expanded, it is the Bernstein form
+A Bezier curve of degree n with control points P_0..P_n is a blend of blends: de Casteljau's
+recursion ``P_j^(r) = (1 − t) P_j^(r−1) + t P_{j+1}^(r−1)`` ends in the point ``P_0^(n)``.
+Expanded, it is the Bernstein form
 
     P(t) = Σ_k C(n, k) (1 − t)^(n−k) t^k P_k.
 
@@ -156,7 +156,7 @@ class Bezier(Curve):
 
 
 class LinearBezier(Bezier):
-    """``P = (1 − t) A + t B``: the talk's weighted average.
+    """``P = (1 − t) A + t B``: a weighted average of A and B (one lerp).
 
     >>> LinearBezier((0, 0), (4, 8))(0.75)
     (3.0, 6.0)

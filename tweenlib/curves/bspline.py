@@ -9,7 +9,7 @@ with the Cox–de Boor basis (de Boor 1972, Cox 1972)::
                + (t_{i+r+1} − x)/(t_{i+r+1} − t_{i+1}) N_{i+1,r−1}(x)     (0/0 read as 0)
 
 At any ``x`` the curve is a weighted average of the ``p + 1`` control points nearest to it
-(the talk's "weighted-average blend of points in its neighbourhood"); the weights sum to 1.
+(local support: ``N_{i,p}`` is zero outside ``[t_i, t_{i+p+1})``); the weights sum to 1.
 
 Every non-empty knot span ``[t_j, t_{j+1})`` of the domain is one polynomial piece, which
 is one Bezier curve of degree ``p``; its control points are the blossom values

@@ -1,9 +1,9 @@
 """The cardinal family: Catmull-Rom, Cardinal and Kochanek–Bartels splines.
 
-All three are Hermite splines through the given points; they differ only in how the
-velocity at each point is chosen (the talk: "not a type of spline, but a technique for
-building cubic Hermite splines"). Segment ``i`` runs ``P[i] -> P[i+1]`` (wrapping when
-closed) with local ``t`` in [0, 1], so ``spline_t`` is one unit per segment.
+All three are cubic Hermite splines through the given points, not new kinds of curve: they
+differ only in how the velocity at each point is chosen. Segment ``i`` runs
+``P[i] -> P[i+1]`` (wrapping when closed) with local ``t`` in [0, 1], so ``spline_t`` is one
+unit per segment.
 
 Velocities, with ``d0 = P[i] − P[i−1]`` and ``d1 = P[i+1] − P[i]`` (Kochanek & Bartels
 1984, "Interpolating splines with local tension, continuity, and bias control"):
@@ -16,10 +16,10 @@ its "destination derivative" ``DD_i`` (the chord is a destination from ``P[i]``)
 incoming one its "source derivative" ``DS_i``; a segment runs from ``DD_i`` to ``DS_{i+1}``.
 This is the assignment that makes ``C = −1`` square off corners ("box corners": incoming
 along ``d0``, outgoing along ``d1``, each segment a straight chord) and ``C = +1`` puff them
-out, as the talk says; ``B = +1`` gives ``d0`` on both sides (leans toward the point
-before). The ``splines`` package uses the same assignment (tested against it). With
-``T = C = B = 0`` both become the talk's ``(P[i+1] − P[i−1]) / 2`` and ``T`` alone gives
-the Cardinal ``(1 − T)(P[i+1] − P[i−1]) / 2``.
+out; ``B = +1`` gives ``d0`` on both sides (leans toward the point before). The ``splines``
+package uses the same assignment (tested against it). With ``T = C = B = 0`` both become the
+Catmull-Rom ``(P[i+1] − P[i−1]) / 2`` (Catmull & Rom 1974) and ``T`` alone gives the Cardinal
+``(1 − T)(P[i+1] − P[i−1]) / 2``.
 
 Non-uniform parametrisation (``alpha`` > 0; Barry & Goldman 1988): knot spacing
 ``Δ_i = |P[i+1] − P[i]|^alpha`` (0.5 centripetal, 1 chordal). The parametric tangent is
@@ -37,7 +37,7 @@ degenerate segment stands still, so no NaN appears. Since incoming and outgoing 
 then differ by the spacing ratio ``Δ_{i−1}/Δ_i``, non-uniform joins are G1 (same direction)
 but C1 in ``spline_t`` only where neighbouring spacings are equal.
 
-Open ends (``ends``): ``"zero"`` (the talk: zero velocity at the first and last point),
+Open ends (``ends``): ``"zero"`` (zero velocity at the first and last point),
 ``"natural"`` (zero second derivative: ``v0 = (3(P1−P0) − v1)/2`` from the Hermite basis,
 and symmetrically at the end), ``"reflect"`` (phantom points ``2P0 − P1`` and
 ``2P[n−1] − P[n−2]`` fed to the same formula) and ``"clamped"`` (given ``end_velocities``).
@@ -215,13 +215,13 @@ def _one(values: tuple[float, ...]) -> Any:
 class CatmullRom(_CardinalFamily):
     """Catmull-Rom spline through ``points``: velocity ``(P[N+1] − P[N−1]) / 2`` at point N.
 
-    ``alpha`` 0 (uniform, the talk), 0.5 (centripetal: no cusps or self-loops within a
-    segment) or 1 (chordal), by the Barry–Goldman tangents rescaled to one ``spline_t`` unit
-    per segment (so outgoing and incoming velocities differ when ``alpha`` > 0). ``ends``
-    (open splines): ``"zero"``, ``"natural"``, ``"reflect"`` or ``"clamped"`` with
-    ``end_velocities=(v_start, v_end)``; see the module docstring. ``closed=True`` wraps
-    the neighbours (and then takes no ``ends``). At least 2 points (3 closed). Velocities
-    are per unit of ``spline_t``.
+    ``alpha`` 0 (uniform, as in Catmull & Rom 1974), 0.5 (centripetal: no cusps or
+    self-loops within a segment) or 1 (chordal), by the Barry–Goldman tangents rescaled to
+    one ``spline_t`` unit per segment (so outgoing and incoming velocities differ when
+    ``alpha`` > 0). ``ends`` (open splines): ``"zero"``, ``"natural"``, ``"reflect"`` or
+    ``"clamped"`` with ``end_velocities=(v_start, v_end)``; see the module docstring.
+    ``closed=True`` wraps the neighbours (and then takes no ``ends``). At least 2 points
+    (3 closed). Velocities are per unit of ``spline_t``.
 
     >>> c = CatmullRom([(0, 0), (1, 1), (2, 0), (3, 1)])
     >>> c(1.0), c.velocity(1.0), c.continuity()
@@ -249,8 +249,8 @@ class Cardinal(_CardinalFamily):
     """Cardinal spline: velocity ``(1 − tension)(P[N+1] − P[N−1]) / 2`` at point N.
 
     ``tension`` 0 is Catmull-Rom, 0.5 halves its velocities, 1 stops at every point (the
-    talk's convention); a scalar or one value per point. Other options as
-    :class:`CatmullRom`.
+    ``1 − T`` factor of Kochanek & Bartels 1984); a scalar or one value per point. Other
+    options as :class:`CatmullRom`.
 
     >>> Cardinal([(0, 0), (1, 1), (2, 0)], tension=0.5).velocity(1.0)
     (0.5, 0.0)

@@ -8,8 +8,8 @@ At a join from segment i (at u = 1) to segment j (at u = 0):
 - G^1: the unit tangents agree; G^2: also the curvature vectors κN = (a − (a·T)T) / |v|².
   A join can be G1 without being C1 (same direction, different speed).
 
-The talk calls C0 poor, C1 good and C2 excellent continuity. Orders stop at 2; -1 means the
-segments do not even meet (only possible for hand-built coefficient sets).
+Orders stop at 2; -1 means the segments do not even meet (only possible for hand-built
+coefficient sets).
 
 >>> import numpy as np
 >>> from tweenlib.curves._poly import PiecewisePoly

@@ -1,12 +1,12 @@
 """Cubic Hermite curves and splines: ends and velocities in, smooth C1 curves out.
 
-One segment from A (velocity U) to D (velocity V), s = 1 − t, uses the standard basis
+One segment from A (velocity U) to D (velocity V), s = 1 − t, uses the cubic Hermite basis
 
     P(t) = s²(1 + 2t)·A + t²(1 + 2s)·D + s²t·U − st²·V
 
-(the talk's slide writes ``+ st²·V``, a sign slip: with it the velocity at D is −V). In the
-power basis: P = A + U t + (3(D − A) − 2U − V) t² + (2(A − D) + U + V) t³. It equals the
-cubic Bezier with B = A + U/3 and C = D − V/3 (:meth:`CubicHermite.to_bezier`).
+(mind the last sign: with ``+ st²·V`` the velocity at D would be −V). In the power basis:
+P = A + U t + (3(D − A) − 2U − V) t² + (2(A − D) + U + V) t³. It equals the cubic Bezier
+with B = A + U/3 and C = D − V/3 (:meth:`CubicHermite.to_bezier`).
 
 Splines, and the hook the Catmull-Rom / Cardinal / Kochanek–Bartels types build on::
 

@@ -1,6 +1,6 @@
 """Shared machinery of the easing functions (internal).
 
-Every easing is written as two paths, as DESIGN.md asks:
+Every easing is written as two paths (docs/architecture.md, "Two evaluation paths"):
 
 * a **scalar fast path** inlined in the public function: Python float arithmetic only, taken
   for ``t`` strictly inside (0, 1). Its range test doubles as the NaN/inf check (NaN fails
@@ -20,9 +20,9 @@ one-element or 0-d array gives a one-element array or a numpy float; a ``np.floa
 computed in float32 precision.
 
 Domain: ``t`` must lie in [0, 1]. A value within ``END_DUST`` (1e-9) outside is clamped (float
-dust, as DESIGN.md allows); anything further out, NaN or ±inf raises ``ValueError`` naming
-``t``. Extrapolation is refused for every family alike, because several formulas (circ, the
-CSS solver, steps) have no meaning outside [0, 1].
+dust); anything further out, NaN or ±inf raises ``ValueError`` naming ``t``. Extrapolation
+is refused for every family alike, because several formulas (circ, the CSS solver, steps)
+have no meaning outside [0, 1].
 """
 
 from __future__ import annotations
