@@ -1,4 +1,5 @@
-"""The six numbered contract points of issue 4 (the time semantics of DESIGN.md)."""
+"""The time model's contract (docs/architecture.md, "Time"): exact phase, split invariance,
+callbacks in time order, huge steps, zero-length steps, exact ends."""
 
 from __future__ import annotations
 
@@ -499,14 +500,16 @@ ops = st.lists(
 @given(trees, ops)
 def test_values_depend_only_on_the_time_reached(spec: Any, actions: list[Any]) -> None:
     """After any mix of updates, seeks, reversals, pauses and time scales, every leaf holds
-    exactly what a fresh twin sought straight to the same time holds.
+    exactly what a fresh twin sought straight to the same time, from the same side, holds.
 
     Both are first rendered at time 0: a zero-length step at time 0 is "not yet" before any
     render and "done" after one (it is at its start and its end at once)."""
     anim, _, leaves = fresh(spec)
     anim.seek(0.0)
     total = anim.total_duration
+    came_down = False  # whether the last move that changed the time went backwards
     for op, *args in actions:
+        before = anim.elapsed
         if op == "update":
             anim.update(args[0])
         elif op == "seek" and math.isfinite(total):
@@ -519,8 +522,12 @@ def test_values_depend_only_on_the_time_reached(spec: Any, actions: list[Any]) -
             anim.resume()
         elif op == "scale":
             anim.time_scale = args[0]
+        if anim.elapsed != before:
+            came_down = anim.elapsed < before
     twin, _, twin_leaves = fresh(spec)
     twin.seek(0.0)
+    if came_down:  # arriving from above takes back the instants at the time reached
+        twin.seek(total if math.isfinite(total) else anim.elapsed + 1.0)
     twin.seek(anim.elapsed)
     for a, b in zip(leaves, twin_leaves, strict=True):
         assert a.value == b.value

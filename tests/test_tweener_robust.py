@@ -462,3 +462,15 @@ def test_a_scalar_end_for_a_vector_attribute_is_refused() -> None:
         Tweener().to(ship, {"vec": 5.0}, 1.0)
     with pytest.raises(TypeError, match=r"'x'"):
         Tweener().to(Box(), {"x": (1.0, 2.0)}, 1.0)
+
+
+def test_a_step_past_the_largest_float_is_refused() -> None:
+    """The clock never reaches inf (inf - inf would be NaN): refused, nothing changed."""
+    tweener, box = Tweener(time_scale=10.0), Box()
+    tweener.to(box, {"x": 1.0}, 1.0, repeat=-1, yoyo=True)
+    tweener.update(0.05)
+    with pytest.raises(ValueError, match=r"dt=1e\+308 \(times time_scale 10.0\) takes"):
+        tweener.update(1e308)
+    assert tweener.time == 0.5 and box.x == 0.5
+    tweener.update(1e300)
+    assert math.isfinite(box.x)

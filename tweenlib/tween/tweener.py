@@ -32,6 +32,7 @@ per attribute: per frame one subtraction, one division, one ease call, one blend
 from __future__ import annotations
 
 import bisect
+import math
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -190,7 +191,13 @@ class Tweener:
             self._drop_dead()
         if dt == 0.0 or self._paused or self._scale == 0.0:
             return
-        now = self._clock.advance(dt * self._scale)
+        step = dt * self._scale
+        if self._clock.now + step == math.inf:
+            raise ValueError(
+                f"dt={dt!r} (times time_scale {self._scale!r}) takes the Tweener's clock past "
+                f"the largest float (it is at {self._clock.now!r}); nothing was changed"
+            )
+        now = self._clock.advance(step)
         sink: list[Event] = []
         errors: list[Exception] = []
 
