@@ -110,3 +110,29 @@ def test_bad_input_is_named() -> None:
         shortest_angle("0", 1.0)
     with pytest.raises(ValueError, match=r"b must be finite"):
         lerp_angle(np.zeros(2), np.array([0.0, np.inf]), 0.5)
+
+
+@given(
+    st.floats(-1.7976931348623157e308, 1.7976931348623157e308),
+    st.floats(-1.7976931348623157e308, 1.7976931348623157e308),
+    st.booleans(),
+)
+def test_angles_near_the_float_limit_give_a_finite_short_turn(
+    a: float, b: float, degrees: bool
+) -> None:
+    """|a|, |b| up to 1e308 (where b - a overflows): the turn is finite and in range, the
+    same from the scalar and the array path."""
+    half = 180.0 if degrees else math.pi
+    d = shortest_angle(a, b, degrees=degrees)
+    assert math.isfinite(d) and -half <= d <= half
+    arr = shortest_angle(np.array([a]), np.array([b]), degrees=degrees)
+    assert arr[0] == d
+    assert math.isfinite(lerp_angle(a, b, 0.5, degrees=degrees))
+
+
+def test_opposite_huge_angles() -> None:
+    """1e308 and -1e308 degrees: whole turns apart or not, the short turn is exact."""
+    a, b = -1e308, 1e308
+    expected = math.fmod(b, 360.0) - math.fmod(a, 360.0)
+    expected = (expected + 180.0) % 360.0 - 180.0 or 0.0
+    assert shortest_angle(a, b, degrees=True) == pytest.approx(expected, abs=1e-9)

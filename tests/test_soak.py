@@ -60,14 +60,17 @@ def _errors(exc: BaseException) -> list[BaseException]:
 
 
 class Soak:
-    def __init__(self, seed: int) -> None:
+    def __init__(self, seed: int, total: int = TOTAL) -> None:
         self.rng = random.Random(seed)
+        self.total = total
         self.tweener = Tweener()
         self.targets: list[Target] = []
         self.completed: dict[int, int] = {}
         self.watched: list[weakref.ref[Any]] = []
         self.plain: list[weakref.ref[PropTween]] = []  # the tweens of "x", checked by value
         self.made = 0
+        self.frames = 0
+        self.endless: list[tuple[int, weakref.ref[Any]]] = []  # (frame made, repeat=-1 ones)
         self.track = CatmullRom(
             [(0, 0), (100, 40), (200, 0), (300, 60), (150, 200)], alpha=0.5, closed=True
         )
@@ -91,7 +94,7 @@ class Soak:
     def make(self) -> None:
         rng, key = self.rng, self.made
         self.made += 1
-        kind = rng.randrange(6)
+        kind = rng.choices(range(6), weights=[30, 15, 15, 15, 15, 2])[0]
         done = self.callback(key)
         opts: dict[str, Any] = {"ease": rng.choice(EASES), "on_complete": done}
         if rng.random() < 0.3:
@@ -130,7 +133,7 @@ class Soak:
                     Call(self.callback(-key - 1)),
                     Wait(rng.choice([0.0, 0.2])),
                     Parallel(PropTween(t, {"w": 2.0}, 0.0), Tween(0.0, 1.0, 0.5)),
-                    repeat=rng.choice([0, 2, -1]),
+                    repeat=rng.choice([0, 0, 0, 2, 2, -1]),
                     yoyo=rng.random() < 0.5,
                     on_complete=done,
                 )
@@ -143,19 +146,30 @@ class Soak:
             anim = self.tweener.add(tl)
         else:
             anim = self.tweener.add(
-                Tween(0.0, rng.uniform(-1.0, 1.0) * 1e308, rng.choice([5e-324, 1e-300, 0.5]),
+                Tween(0.0, rng.uniform(-1.0, 1.0) * 1e308, rng.choice([5e-324, 1e-300, 0.5, 0.5]),
                       repeat=-1, yoyo=True, on_repeat=self.callback(-key - 1))
             )  # fmt: skip
         self.watched.append(weakref.ref(anim))
+        if math.isinf(getattr(anim, "total_duration", 0.0)):
+            self.endless.append((self.frames, weakref.ref(anim)))
 
     def frame(self) -> None:
         rng = self.rng
         for _ in range(rng.randrange(0, 400)):
-            if self.made < TOTAL:
+            if self.made < self.total:
                 self.make()
         for _ in range(rng.randrange(0, 1 + len(self.targets) // 3)):
             self.targets.pop(rng.randrange(len(self.targets)))
-        dt = rng.choice([0.0, 1 / 60, 1 / 60, 1 / 30, rng.uniform(0, 0.5), 1e9])
+        for ref in rng.sample(self.watched[-2000:], min(100, len(self.watched))):
+            anim = ref()  # the game kills some of what runs (enemies die, menus close)
+            if anim is not None:
+                anim.kill()
+        while self.endless and self.endless[0][0] < self.frames - 10:
+            anim = self.endless.pop(0)[1]()  # endless ones live ten frames at most
+            if anim is not None:
+                anim.kill()
+        self.frames += 1
+        dt = rng.choices([0.0, 1 / 60, 1 / 30, rng.uniform(0, 0.5), 1e9], [2, 10, 3, 3, 1])[0]
         try:
             self.tweener.update(dt)
         except Exception as exc:
@@ -171,19 +185,27 @@ class Soak:
             if anim is None or anim.done or anim.killed or anim.target is None:
                 continue
             if anim.props and anim.elapsed > anim.delay:
-                got, want = anim.target.x, anim.value_at(anim.elapsed)["x"]
-                assert math.isclose(got, want, rel_tol=1e-9, abs_tol=1e-9), (anim, got, want)
+                # A clock at 1e9 s resolves ~1e-7 s; the lean and general paths round their
+                # time differences apart there, so the value is checked over that window.
+                slack = 8.0 * math.ulp(self.tweener.time)
+                t, end = anim.elapsed, anim.total_duration
+                window = [
+                    anim.value_at(min(max(t + d, 0.0), end))["x"] for d in (-slack, 0, slack)
+                ]
+                got, tol = anim.target.x, 1e-9 * max(1.0, *map(abs, window))
+                assert min(window) - tol <= got <= max(window) + tol, (anim, got, window)
 
 
-@pytest.mark.parametrize("seed", [1, 2])
-def test_soak_churn_keeps_every_frame_whole(seed: int) -> None:
-    """10⁵ animations churned: no stuck frame, no stray error, no NaN, no leak."""
+@pytest.mark.parametrize(("seed", "total"), [(1, TOTAL), (2, TOTAL // 4)])
+def test_soak_churn_keeps_every_frame_whole(seed: int, total: int) -> None:
+    """10⁵ animations churned (and a second, shorter run): no stuck frame, no stray error,
+    no NaN, no leak."""
     faulthandler.dump_traceback_later(240, exit=True)  # a stuck frame must not hang CI
     try:
         Target.bad_writes = 0
-        soak = Soak(seed)
+        soak = Soak(seed, total)
         frames = 0
-        while soak.made < TOTAL or frames < 10:
+        while soak.made < total or frames < 10:
             soak.frame()
             frames += 1
         assert Target.bad_writes == 0

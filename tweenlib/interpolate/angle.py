@@ -36,17 +36,25 @@ def _delta(a: float, b: float, turn: float) -> float:
     d = b - a
     if -half < d <= half:
         return d
-    d = (b + math.floor((half - d) / turn) * turn) - a
-    # floor of a rounded quotient can land one turn off near the boundaries
-    return d - turn if d > half else d + turn if d <= -half else d
+    # Whole turns off each angle first (fmod is exact), so that neither a large quotient
+    # nor an overflowed b - a (|a|, |b| near 1e308) costs precision; then at most two
+    # turns bring the difference into (-half, half].
+    d = math.fmod(b, turn) - math.fmod(a, turn)
+    while d > half:
+        d -= turn
+    while d <= -half:
+        d += turn
+    return d
 
 
 def _delta_array(a: FloatArray, b: FloatArray, turn: float) -> FloatArray:
     half = 0.5 * turn
-    d = b - a
+    with np.errstate(over="ignore"):  # (an overflowed difference is handled below)
+        d = b - a
     inside = (d > -half) & (d <= half)
-    w = (b + np.floor((half - d) / turn) * turn) - a
-    w = np.where(w > half, w - turn, np.where(w <= -half, w + turn, w))
+    w = np.fmod(b, turn) - np.fmod(a, turn)  # as _delta: whole turns off first, exactly
+    for _ in range(2):
+        w = np.where(w > half, w - turn, np.where(w <= -half, w + turn, w))
     return np.where(inside, d, w)
 
 

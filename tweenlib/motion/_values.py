@@ -292,14 +292,3 @@ def per_second(kind: str, dx: Any, dt: float) -> Any:
         return out
     comps = tuple(min(max(float(c) / dt, -MAX), MAX) for c in dx)
     return comps if kind == SEQ else type(dx)(*comps)
-
-
-def shortest_arc(x: float, g: float, degrees: bool) -> float:
-    """``shortest_angle(x, g)`` for floats whose difference may overflow: then of their
-    remainders by one turn (fmod is exact, so the turn between them is the same)."""
-    from tweenlib.interpolate import shortest_angle
-
-    if -_INF < g - x < _INF:
-        return shortest_angle(x, g, degrees=degrees)
-    turn = 360.0 if degrees else math.tau
-    return shortest_angle(math.fmod(x, turn), math.fmod(g, turn), degrees=degrees)

@@ -135,7 +135,7 @@ def approach_angle(
         ends = xs + shortest_angle(xs, finite_array("target", target), degrees=degrees)
         return xs.copy() if step == 0.0 else ends + (xs - ends) * r
     x, g = real("current", current), real("target", target)
-    end = x + vals.shortest_arc(x, g, degrees)
+    end = x + shortest_angle(x, g, degrees=degrees)
     return x if step == 0.0 else end + (x - end) * r
 
 

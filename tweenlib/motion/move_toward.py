@@ -98,7 +98,7 @@ def move_toward_angle(current: Any, target: Any, max_delta: float, degrees: bool
         d = shortest_angle(x, g, degrees=degrees)
         return np.where(np.abs(d) <= m, g, x + np.copysign(m, d))
     x, g = real("current", current), real("target", target)
-    d = vals.shortest_arc(x, g, degrees)
+    d = shortest_angle(x, g, degrees=degrees)
     return g if abs(d) <= m else x + math.copysign(m, d)
 
 

@@ -104,10 +104,16 @@ def check_repeat(repeat: Any) -> int:
 
 
 def _times(k: int, c: float) -> float:
-    """``k × c`` rounded once, also for a loop count ``k`` too large for a float."""
+    """``k × c``: rounded once while ``k`` is below 2**53; past that, ``k`` cut to its top
+    53 bits first (a relative error below 2**-52, and still monotonic in ``k``) so that a
+    loop count too large for a float costs no more than a small one."""
     if k < 2**53:
         return k * c if k else 0.0  # (k = 0 of an endless cycle is 0, not 0 × inf)
-    return float(Fraction(k) * Fraction(c))
+    shift = k.bit_length() - 53
+    try:
+        return math.ldexp(float(k >> shift) * c, shift)
+    except OverflowError:
+        return math.inf
 
 
 def check_callback(name: str, fn: Any) -> Callback:
