@@ -62,7 +62,7 @@ def _tween_rows() -> list[list[object]]:
     for o, b in zip(objs, ends, strict=True):
         tweener.to(o, {"x": b}, DURATION, ease="in_out_cubic")
     tweener.update(DT)  # first frame: the tweens start (read x) and take the lean path
-    assert tweener._rows._groups  # the batch lean path
+    assert tweener.stats()["lean_groups"]  # the batch lean path
 
     def ours() -> None:
         tweener.update(DT)
@@ -93,12 +93,11 @@ def _tween_rows() -> list[list[object]]:
             lobjs[i].x = starts[i] + changes[i] * ease(e / durs[i])
 
     sobjs, sends = _targets(1)
-    scalar = Tweener()
+    scalar = Tweener(vectorize_from=None)  # keep this one on the scalar lean path
     for o, b in zip(sobjs, sends, strict=True):
         scalar.to(o, {"x": b}, DURATION, ease="in_out_cubic")
-    scalar._rows.batch_min = N + 1  # keep this one on the scalar lean path
     scalar.update(DT)
-    assert not scalar._rows._groups
+    assert not scalar.stats()["lean_groups"]
 
     def ours_scalar() -> None:
         scalar.update(DT)

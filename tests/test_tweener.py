@@ -141,7 +141,7 @@ def test_lean_path_agrees_with_the_general_path(steps: list[float], ease: str) -
     for dt in steps:
         tw.update(dt)
         assert abs(fast.x - slow.x) <= 1e-12 and abs(fast.y - slow.y) <= 1e-12
-        assert len(tw._rows) == (0 if lean.done or not lean._started else 2)
+        assert tw.stats()["lean_rows"] == (0 if lean.done or lean.elapsed == 0.0 else 2)
     if lean.done:
         assert (fast.x, fast.y) == (slow.x, slow.y) == (3.0, -2)
 
@@ -380,7 +380,7 @@ BAD_CALLS: list[tuple[Any, type, str]] = [
     (lambda tw, b: tw.follow(b, "nope", 1, smooth_time=1), ValueError, r"no attribute 'nope'"),
     (lambda tw, b: tw.follow(b, "x", math.nan, smooth_time=1), ValueError, r"finite|nan"),
     (lambda tw, b: tw.follow(b, "x", 1, smooth_time=1, tolerance=-1), ValueError, "tolerance"),
-    (lambda tw, b: tw.add(5), TypeError, r"anim must be an Animation, got 5"),
+    (lambda tw, b: tw.add(5), TypeError, r"anim must be an Animation or a batch .*, got 5"),
     (lambda tw, b: tw.kill(props="x"), ValueError, r"needs a target"),
 ]
 
@@ -427,6 +427,27 @@ def test_adding_owned_animations_is_refused() -> None:
         b.update(0.1)
 
 
+class SlottedBox:
+    """A target without ``__dict__`` or ``__weakref__`` (held strongly by its tweens)."""
+
+    __slots__ = ("x", "y")
+
+    def __init__(self) -> None:
+        self.x = self.y = 0.0
+
+
+def test_slotted_targets_take_the_batch_lean_path() -> None:
+    """Objects that cannot be weakly referenced run whole-array like any other."""
+    tw = Tweener(vectorize_from=4)
+    boxes = [SlottedBox() for _ in range(8)]
+    for i, box in enumerate(boxes):
+        tw.to(box, {"x": float(i)}, 1.0)
+    tw.update(0.25)
+    tw.update(0.25)
+    assert tw.stats()["lean_groups"] == 1
+    assert [box.x for box in boxes] == [0.5 * i for i in range(8)]
+
+
 @given(
     st.lists(
         st.tuples(
@@ -440,48 +461,41 @@ def test_adding_owned_animations_is_refused() -> None:
 def test_batch_lean_path_agrees_with_the_general_path(
     specs: list[tuple[float, str]], steps: list[float]
 ) -> None:
-    """Above BATCH_MIN rows the lean path runs whole-array; it still writes what the
+    """From ``vectorize_from`` rows the lean path runs whole-array; it still writes what the
     general path writes, ends exactly, and lets go of killed and dead targets."""
-    import tweenlib.tween._lean as lean
-
-    old, lean.BATCH_MIN = lean.BATCH_MIN, 4
-    try:
-        tw = Tweener()
-        pairs = []
-        for i, (dur, ease) in enumerate(specs):
-            fast, slow = (FakeSprite(), FakeSprite()) if i % 3 == 0 else (Box(), Box())
-            props = {"x": 2.0 + i} if i % 2 else {"x": 2.0 + i, "y": -1.0 - i}
-            a = tw.to(fast, props, dur, ease=ease if i % 5 else (lambda t: t * t))
-            tw.to(slow, props, dur, ease=a._ease, on_update=lambda: None)
-            pairs.append((fast, slow, a))
-        for k, dt in enumerate(steps):
-            if k == 3:
-                pairs[1][2].kill()  # a control: it leaves the lean path; its twin is killed too
-                tw.kill(pairs[1][1])
-                pairs[0][0].kill()  # a sprite that died: both stop writing it
-                pairs[0][1].kill()
-            tw.update(dt)
-            for fast, slow, _ in pairs:
-                assert abs(fast.x - slow.x) <= 1e-12 and abs(fast.y - slow.y) <= 1e-12
-        for fast, slow, a in pairs:
-            if a.done:
-                assert fast.x == slow.x == a._props[0].end
-    finally:
-        lean.BATCH_MIN = old
+    tw = Tweener(vectorize_from=4)
+    pairs = []
+    for i, (dur, ease) in enumerate(specs):
+        kind = FakeSprite if i % 3 == 0 else SlottedBox if i % 3 == 1 else Box
+        fast, slow = kind(), kind()
+        props = {"x": 2.0 + i} if i % 2 else {"x": 2.0 + i, "y": -1.0 - i}
+        a = tw.to(fast, props, dur, ease=ease if i % 5 else (lambda t: t * t))
+        tw.to(slow, props, dur, ease=a._ease, on_update=lambda: None)
+        pairs.append((fast, slow, a))
+    for k, dt in enumerate(steps):
+        if k == 3:
+            pairs[1][2].kill()  # a control: it leaves the lean path; its twin is killed too
+            tw.kill(pairs[1][1])
+            pairs[0][0].kill()  # a sprite that died: both stop writing it
+            pairs[0][1].kill()
+        tw.update(dt)
+        for fast, slow, _ in pairs:
+            assert abs(fast.x - slow.x) <= 1e-12 and abs(fast.y - slow.y) <= 1e-12
+    for fast, slow, a in pairs:
+        if a.done:
+            assert fast.x == slow.x == a.value_at(a.total_duration)["x"]
 
 
 @pytest.mark.parametrize("kind", [Box, FakeSprite])
 def test_batch_lean_path_lets_go_of_gone_targets(kind: type) -> None:
     """300 tweens (batch path): collected boxes / dead sprites end; the rest are exact."""
-    import tweenlib.tween._lean as lean
-
     targets = [kind() for _ in range(300)]
-    tw = Tweener()
+    tw = Tweener(vectorize_from=300)
     for i, t in enumerate(targets):
         tw.to(t, {"x": float(i)}, 1.0, ease="in_out_cubic")
     tw.update(0.1)
     tw.update(0.1)
-    assert len(tw._rows._groups) == 1 and lean.BATCH_MIN <= 300
+    assert tw.stats()["lean_groups"] == 1
     for i in range(0, 300, 30):
         if kind is FakeSprite:
             targets[i].kill()

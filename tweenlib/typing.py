@@ -63,3 +63,26 @@ class CurveLike(Protocol):
     def distance_at(self, t: Any) -> Any: ...
 
     def t_at_distance(self, s: Any) -> Any: ...
+
+
+@runtime_checkable
+class Driven(Protocol):
+    """Something a :class:`tweenlib.tween.Tweener` can drive besides animations: the
+    batches (``TweenBatch``, ``FollowerBatch``). ``tweener.add(batch)`` calls
+    ``bind(tweener)`` (which refuses a second driver), then ``drive(step, tweener)`` every
+    update with the Tweener's clamped, scaled step, and ``kill()`` with ``tweener.kill()``.
+    """
+
+    @property
+    def driver(self) -> object | None: ...
+
+    @property
+    def killed(self) -> bool: ...
+
+    def bind(self, driver: object) -> None: ...
+
+    def unbind(self, driver: object) -> None: ...
+
+    def drive(self, dt: float, driver: object) -> None: ...
+
+    def kill(self) -> None: ...

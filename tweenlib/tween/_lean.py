@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import collections
 import functools
+import math
 import weakref
 from collections.abc import Callable
 from typing import Any
@@ -44,7 +45,7 @@ Row = tuple[Any, ...]
 Broken = list[tuple[Any, Exception]]
 
 
-#: Calls a weak reference (all batch rows hold ``weakref.ref``; see ``_batchable``).
+#: Calls a weak reference (the groups of weakly held targets; see ``_Group``).
 _deref = weakref.ref.__call__
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
@@ -67,14 +68,19 @@ def _batchable(ease: Callable[[float], float]) -> bool:
 
 
 class _Group:
-    """Rows sharing one ease (and one alive-check flag), as arrays."""
+    """Rows sharing one ease, one alive-check flag and one kind of reference, as arrays.
 
-    __slots__ = ("a", "b", "check", "dur", "ease", "live", "names", "nlive", "refs", "t_act",
-                 "tweens")  # fmt: skip
+    Targets that cannot be weakly referenced (``__slots__`` without ``__weakref__``) are held
+    strongly by their tween anyway; their group keeps the objects themselves, so the
+    per-frame write is the same one C-level ``setattr`` loop as for weak references."""
 
-    def __init__(self, rows: list[Row]) -> None:
+    __slots__ = ("a", "b", "check", "dur", "ease", "live", "names", "nlive", "objs", "refs",
+                 "t_act", "tweens")  # fmt: skip
+
+    def __init__(self, rows: list[Row], strong: bool) -> None:
         self.tweens = [r[0] for r in rows]
         self.refs = [r[1] for r in rows]
+        self.objs = [r[1]() for r in rows] if strong else None  # (strong: never collected)
         self.names = [r[2] for r in rows]
         self.t_act = np.array([r[3] for r in rows])
         self.dur = np.array([r[4] for r in rows])
@@ -95,7 +101,8 @@ class _Group:
         vals = ((1.0 - e) * self.a + e * self.b).tolist()
         if self.nlive == len(vals) and not self.check:
             try:  # the common case as one C-level loop: deref, setattr
-                _consume(map(setattr, map(_deref, self.refs), self.names, vals))
+                objs = self.objs if self.objs is not None else map(_deref, self.refs)
+                _consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:
                 pass  # a target is gone (None has no attribute) or a write raised: row by row
@@ -135,14 +142,19 @@ class _Group:
 class LeanRows:
     """All lean rows of one Tweener: a scalar tail and, from BATCH_MIN rows, batch groups."""
 
-    def __init__(self) -> None:
-        self.batch_min = BATCH_MIN  # rows from which this one batches
+    def __init__(self, batch_min: int | None = BATCH_MIN) -> None:
+        self.batch_min = batch_min if batch_min is not None else math.inf  # rows to batch
         self._tail: list[Row] = []  # scalar path
         self._groups: list[_Group] = []  # batch path
         self._left = False  # some tween left the lean path outside run()
 
     def __len__(self) -> int:
         return len(self._tail) + sum(g.nlive for g in self._groups)
+
+    @property
+    def groups(self) -> int:
+        """Number of groups on the batch path (0: every row runs in the scalar loop)."""
+        return len(self._groups)
 
     def add(self, row: Row) -> None:
         self._tail.append(row)
@@ -201,14 +213,15 @@ class LeanRows:
             return
         if tail * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
             rows = self._live_rows() + self._tail
-            by_ease: dict[tuple[int, bool], list[Row]] = {}
+            by_ease: dict[tuple[int, bool, bool], list[Row]] = {}
             scalar: list[Row] = []
             for r in rows:
-                if _batchable(r[7]) and type(r[1]) is weakref.ref:
-                    by_ease.setdefault((id(r[7]), bool(r[8])), []).append(r)
+                if _batchable(r[7]):
+                    strong = type(r[1]) is not weakref.ref
+                    by_ease.setdefault((id(r[7]), bool(r[8]), strong), []).append(r)
                 else:
                     scalar.append(r)
-            self._groups = [_Group(g) for g in by_ease.values()]
+            self._groups = [_Group(g, key[2]) for key, g in by_ease.items()]
             self._tail = scalar
 
     def _live_rows(self) -> list[Row]:

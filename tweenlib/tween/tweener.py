@@ -34,18 +34,22 @@ from __future__ import annotations
 import bisect
 import math
 from collections.abc import Callable, Iterator
-from typing import Any
+from typing import Any, TypeVar, overload
 
 from tweenlib._validate import non_negative, positive, suggest
 from tweenlib.tween._clock import Clock, Event, fire, raise_all
-from tweenlib.tween._lean import LeanRows
+from tweenlib.tween._lean import BATCH_MIN, LeanRows
 from tweenlib.tween._targets import COMPACT_MIN, TargetIndex
 from tweenlib.tween.animation import Animation, check_callback, check_dt
 from tweenlib.tween.attr import PropTween
 from tweenlib.tween.following import FollowMotion, _is_attr_goal
 from tweenlib.tween.props import check_path, check_writable, split_path
+from tweenlib.typing import Driven
 
 __all__ = ["OVERWRITE", "Tweener"]
+
+AnimationT = TypeVar("AnimationT", bound=Animation)
+DrivenT = TypeVar("DrivenT", bound=Driven)
 
 #: The overwrite policies.
 OVERWRITE = ("auto", "all", "none")
@@ -92,40 +96,61 @@ class Tweener:
     ((100.0, 50.0), True, 0)
     """
 
-    def __init__(self, *, max_dt: Any = None, time_scale: Any = 1.0) -> None:
+    def __init__(
+        self,
+        *,
+        max_dt: Any = None,
+        time_scale: Any = 1.0,
+        vectorize_from: int | None = BATCH_MIN,
+    ) -> None:
+        """``max_dt`` clamps each ``dt``; ``time_scale`` multiplies it. ``vectorize_from``:
+        the number of lean float rows from which they are computed whole-array with numpy
+        rather than in a Python loop (None: never); the default is where numpy wins here."""
         self._max_dt = None if max_dt is None else positive("max_dt", max_dt)
         self._scale = non_negative("time_scale", time_scale)
+        if vectorize_from is not None and (
+            isinstance(vectorize_from, bool) or not isinstance(vectorize_from, int)
+        ):
+            raise TypeError(f"vectorize_from must be an int or None, got {vectorize_from!r}")
+        if vectorize_from is not None and vectorize_from < 1:
+            raise ValueError(f"vectorize_from must be >= 1 or None, got {vectorize_from!r}")
         self._clock = Clock()
         self._paused = False
         self._slow: list[Any] = []  # listed animations/follows off the lean path, in order
-        self._rows = LeanRows()  # the lean path (see the module docstring and _lean)
+        self._rows = LeanRows(vectorize_from)  # the lean path (module docstring, _lean)
         self._listed: dict[int, Any] = {}
         self._listed_peak = 0  # (see _tidy: the table is copied down after mass removal)
         self._pending: list[Any] = []  # added during an update: listed after it
         self._updating = False
         self._targets = TargetIndex()
+        self._batches: list[Driven] = []  # driven each update with the scaled step
         self._added = 0
         self._unsorted = False  # _slow is kept in the order added; set when that may break
 
     # ------------------------------------------------------------------ state
     def __len__(self) -> int:
         """Number of animations and follows still running (killed ones never count)."""
-        return sum(1 for anim in self._listed.values() if not anim._killed)
+        animations = sum(1 for anim in self._listed.values() if not anim._killed)
+        return animations + sum(1 for batch in self._batches if not batch.killed)
 
     def stats(self) -> dict[str, int]:
         """What this Tweener holds, for tests, benchmarks and debugging overlays:
         ``animations`` listed (killed ones until the next update included), ``lean_rows``
-        (per-property rows of the lean float path), ``targets`` indexed, ``pending``
-        (added during the update under way).
+        (per-property rows of the lean float path), ``lean_groups`` (of those rows, the
+        groups computed whole-array), ``targets`` indexed, ``pending`` (added during the
+        update under way), ``batches`` driven.
 
-        >>> Tweener().stats()
-        {'animations': 0, 'lean_rows': 0, 'targets': 0, 'pending': 0}
+        >>> sorted(Tweener().stats().items())  # doctest: +NORMALIZE_WHITESPACE
+        [('animations', 0), ('batches', 0), ('lean_groups', 0), ('lean_rows', 0),
+         ('pending', 0), ('targets', 0)]
         """
         return {
             "animations": len(self._listed),
             "lean_rows": len(self._rows),
+            "lean_groups": self._rows.groups,
             "targets": len(self._targets),
             "pending": len(self._pending),
+            "batches": len(self._batches),
         }
 
     @property
@@ -220,6 +245,12 @@ class Tweener:
                     anim._sync(sink)
                 except Exception as exc:  # isolated: the others finish the frame
                     failed(anim, exc)
+            for batch in self._batches:
+                try:
+                    batch.drive(step, self)
+                except Exception as exc:
+                    errors.append(exc)
+                    batch.kill()
             if sink:
                 fire(sink, failed)
         finally:  # (also on KeyboardInterrupt: nothing may be left unlisted)
@@ -285,15 +316,31 @@ class Tweener:
             self._unsorted = True
         self._slow = keep
         self._rows.settle()
+        if any(batch.killed for batch in self._batches):
+            self._batches = [batch for batch in self._batches if not batch.killed]
         if self._listed_peak >= COMPACT_MIN and len(self._listed) * 4 < self._listed_peak:
             self._listed = dict(self._listed)  # dicts keep their size after deletions
             self._listed_peak = len(self._listed)
 
     # ------------------------------------------------------------------ adding
-    def add(self, anim: Animation) -> Animation:
-        """Run ``anim`` (any tween, sequence, timeline...) from the next update; returns it."""
+    @overload
+    def add(self, anim: AnimationT) -> AnimationT: ...
+    @overload
+    def add(self, anim: DrivenT) -> DrivenT: ...
+    def add(self, anim: AnimationT | DrivenT) -> AnimationT | DrivenT:
+        """Run ``anim`` (any tween, sequence, timeline..., or a ``TweenBatch`` /
+        ``FollowerBatch``) from the next update; returns it.
+
+        A batch is driven with this Tweener's step (``max_dt``, ``time_scale`` and
+        ``pause`` reach it) and killed by ``kill()``; while here it refuses its own
+        ``update`` and a second Tweener.
+        """
         if not isinstance(anim, Animation):
-            raise TypeError(f"anim must be an Animation, got {anim!r}")
+            if isinstance(anim, Driven):
+                return self._add_batch(anim)
+            raise TypeError(
+                f"anim must be an Animation or a batch (TweenBatch, FollowerBatch), got {anim!r}"
+            )
         if anim._parent is not None:
             raise ValueError(f"{anim!r} is nested in {type(anim._parent).__name__}; add that")
         if anim._driver is not None and anim._driver is not self:
@@ -306,6 +353,13 @@ class Tweener:
         anim._rebase()  # its local time carries on from where it is, on this clock
         self._list(anim)
         return anim
+
+    def _add_batch(self, batch: DrivenT) -> DrivenT:
+        if batch.killed:
+            raise ValueError(f"{batch!r} has been killed")
+        batch.bind(self)  # refuses a batch already driven (here or by another Tweener)
+        self._batches.append(batch)
+        return batch
 
     def _list(self, anim: Any) -> None:
         if id(anim) in self._listed:
@@ -471,7 +525,9 @@ class Tweener:
             items = list(self._listed.values())  # (pending additions are listed too)
             for item in items:
                 item.kill()
-            return len(items)
+            for batch in self._batches:
+                batch.kill()
+            return len(items) + len(self._batches)
         paths = None
         if props is not None:
             names = [props] if isinstance(props, str) else list(props)
