@@ -2,9 +2,11 @@
 
 ``interpolate(a, b, t)`` picks the function for ``type(a)`` from a registry
 (:mod:`~tweenlib.interpolate.registry`); a tween resolves it once with
-``interpolator_for(start_value)``. The specialised blends are public too: :func:`lerp_color`
-(HSV, sRGB, linear-light, OKLab, OKLCh; CSS Color 4 rules), :func:`lerp_angle` /
-:func:`shortest_angle`, and :func:`slerp` / :func:`nlerp` for unit quaternions.
+``interpolator_for(start_value)``, or prepares both ends once with :func:`prepare`
+(:mod:`~tweenlib.interpolate.prepared`: ``at(t)`` and flat float columns). The specialised
+blends are public too: :func:`lerp_color` (HSV, sRGB, linear-light, OKLab, OKLCh; CSS
+Color 4 rules), :func:`lerp_angle` / :func:`shortest_angle`, and :func:`slerp` /
+:func:`nlerp` for unit quaternions.
 
 This package never imports pygame; :mod:`tweenlib.pygame_glue` registers the pygame types
 when the program has imported pygame.
@@ -29,6 +31,14 @@ from tweenlib.interpolate.color import (
     to_hex,
     to_space,
 )
+from tweenlib.interpolate.prepared import (
+    Components,
+    Preparable,
+    Prepared,
+    prepare,
+    prepare_color,
+    with_prepare,
+)
 from tweenlib.interpolate.registry import (
     interpolate,
     interpolator_for,
@@ -41,7 +51,10 @@ from tweenlib.typing import Interpolator
 __all__ = [
     "HUE_METHODS",
     "SPACES",
+    "Components",
     "Interpolator",
+    "Preparable",
+    "Prepared",
     "from_space",
     "interpolate",
     "interpolator_for",
@@ -50,10 +63,13 @@ __all__ = [
     "lerp_color_array",
     "nlerp",
     "parse_color",
+    "prepare",
+    "prepare_color",
     "register_interpolator",
     "registered_types",
     "shortest_angle",
     "slerp",
     "to_hex",
     "to_space",
+    "with_prepare",
 ]

@@ -28,10 +28,12 @@ from tweenlib.typing import ColorLike, FloatArray
 __all__ = [
     "HUE_METHODS",
     "SPACES",
+    "emit_color",
     "from_space",
     "lerp_color",
     "lerp_color_array",
     "parse_color",
+    "read_color",
     "to_hex",
     "to_space",
 ]
@@ -92,11 +94,15 @@ def _read_channels(name: str, value: tuple[Any, ...] | list[Any]) -> tuple[Rgba,
     return (float(r), float(g), float(b), float(al)), n == 4, ints
 
 
-def _read(name: str, value: Any) -> tuple[Rgba, bool, Any]:
-    """Parse one colour: RGBA on 0-255 (alpha 255 if none), whether it had alpha, its kind.
+def read_color(name: str, value: Any) -> tuple[Rgba, bool, Any]:
+    """Parse one colour: RGBA on 0-255 (alpha 255 if none), whether it had alpha, its kind;
+    refuse anything else with an error naming ``name``.
 
-    The kind says how to build a result like it: ``"hex"``, ``(tuple|list, is_int)``, or the
-    ``pygame.Color`` class itself.
+    The kind says how to build a result like it (:func:`emit_color`): ``"hex"``,
+    ``(tuple|list, is_int)``, or the ``pygame.Color`` class itself.
+
+    >>> read_color("a", "#ff8000")
+    ((255.0, 128.0, 0.0, 255.0), False, 'hex')
     """
     if isinstance(value, str):
         rgba, has_alpha = _read_hex(name, value)
@@ -115,8 +121,13 @@ def _read(name: str, value: Any) -> tuple[Rgba, bool, Any]:
     )
 
 
-def _emit(kind: Any, rgba: Rgba, n: int) -> Any:
-    """Build a colour of ``kind`` with ``n`` channels from RGBA on 0-255 (already in range)."""
+def emit_color(kind: Any, rgba: Rgba, n: int) -> Any:
+    """Build a colour of ``kind`` (from :func:`read_color`) with ``n`` channels from RGBA on
+    0-255 (already in range); ints (and hex digits) are rounded half up.
+
+    >>> emit_color("hex", (255.0, 127.5, 0.0, 255.0), 3)
+    '#ff8000'
+    """
     r, g, b, al = rgba
     if type(kind) is tuple:
         container, ints = kind
@@ -138,7 +149,7 @@ def parse_color(color: ColorLike) -> tuple[float, float, float, float]:
     >>> parse_color((10, 20, 30, 40))
     (10.0, 20.0, 30.0, 40.0)
     """
-    return _read("color", color)[0]
+    return read_color("color", color)[0]
 
 
 def to_hex(color: ColorLike, alpha: bool | None = None) -> str:
@@ -150,8 +161,8 @@ def to_hex(color: ColorLike, alpha: bool | None = None) -> str:
     >>> to_hex("#F80", alpha=True)
     '#ff8800ff'
     """
-    rgba, has_alpha, _ = _read("color", color)
-    return str(_emit("hex", rgba, 4 if (has_alpha if alpha is None else alpha) else 3))
+    rgba, has_alpha, _ = read_color("color", color)
+    return str(emit_color("hex", rgba, 4 if (has_alpha if alpha is None else alpha) else 3))
 
 
 def lerp_color(
@@ -193,17 +204,17 @@ def lerp_color(
     if isinstance(t, np.ndarray) or isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
         A, B = _as_rows("a", a), _as_rows("b", b)
         return lerp_color_array(A, B, t, space, hue)
-    ca, alpha_a, kind = _read("a", a)
-    cb, alpha_b, _ = _read("b", b)
+    ca, alpha_a, kind = read_color("a", a)
+    cb, alpha_b, _ = read_color("b", b)
     n = 4 if alpha_a or alpha_b else 3
-    return _emit(kind, mix_scalar(ca, cb, t, space, hue), n)
+    return emit_color(kind, mix_scalar(ca, cb, t, space, hue), n)
 
 
 def _as_rows(name: str, value: Any) -> FloatArray:
     """A colour or an array of colours as a float array ``(..., 3|4)`` on 0-255."""
     if isinstance(value, np.ndarray):
         return _rgba_array(name, value)
-    rgba, has_alpha, _ = _read(name, value)
+    rgba, has_alpha, _ = read_color(name, value)
     return np.array(rgba if has_alpha else rgba[:3])
 
 

@@ -15,6 +15,8 @@ Both paths take RGBA on 0-255 (alpha 255 when a colour has none) and follow the 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from tweenlib.interpolate.spaces import (
@@ -26,7 +28,16 @@ from tweenlib.interpolate.spaces import (
 )
 from tweenlib.typing import FloatArray
 
-__all__ = ["HUE_METHODS", "fix_hue", "fix_hue_array", "mix_array", "mix_scalar"]
+__all__ = [
+    "HUE_METHODS",
+    "Columns",
+    "blend_ends",
+    "blend_result",
+    "fix_hue",
+    "fix_hue_array",
+    "mix_array",
+    "mix_scalar",
+]
 
 #: CSS Color 4 hue interpolation methods.
 HUE_METHODS = ("shorter", "longer", "increasing", "decreasing")
@@ -86,37 +97,78 @@ def _clip255(c: float) -> float:
     return 0.0 if c <= 0.0 else 255.0 if c >= 1.0 else 255.0 * c
 
 
+#: A colour in its blending columns: three space coordinates and alpha on 0-1 (see
+#: :func:`blend_ends`).
+Columns = tuple[float, float, float, float]
+
+
+def blend_ends(a: Rgba, b: Rgba, space: str, hue: str) -> tuple[Columns, Columns]:
+    """Steps 1-3 and the premultiplication of step 4 for two RGBA colours (0-255): both ends
+    as columns ``(c0, c1, c2, alpha)`` in which the blend is a plain ``(1 - t)·x + t·y``.
+
+    ``c0..c2`` are the coordinates of ``space`` (:data:`~tweenlib.interpolate.spaces.SPACES`)
+    times the end's alpha, except a hue column (``HUE_INDEX``), which is not premultiplied and
+    is unwrapped by :func:`fix_hue` so that the lerp turns the ``hue`` way (it may leave
+    [0, 360)); alpha is on 0-1. Missing components are carried from the other end (§12.2).
+
+    >>> blend_ends((255.0, 0, 0, 255.0), (0, 0, 255.0, 127.5), "hsv", "shorter")
+    ((0.0, 1.0, 1.0, 1.0), (-120.0, 0.5, 0.5, 0.5))
+    """
+    x = to_space_scalar(a[0] / 255.0, a[1] / 255.0, a[2] / 255.0, space)
+    y = to_space_scalar(b[0] / 255.0, b[1] / 255.0, b[2] / 255.0, space)
+    aa, ab = a[3] / 255.0, b[3] / 255.0
+    hi = HUE_INDEX.get(space, -1)
+    if hi < 0:  # rgb, linear, oklab: no hue, nothing missing
+        return (
+            (x[0] * aa, x[1] * aa, x[2] * aa, aa),
+            (y[0] * ab, y[1] * ab, y[2] * ab, ab),
+        )
+    xs, ys = [], []
+    for i in range(3):
+        xi, yi = x[i], y[i]
+        if xi != xi or yi != yi:  # NaN: a missing component (see _carry)
+            xi, yi = _carry(xi, yi)
+        if i == hi:
+            xi, yi = fix_hue(xi, yi, hue)
+            xs.append(xi)
+            ys.append(yi)
+        else:
+            xs.append(xi * aa)
+            ys.append(yi * ab)
+    return (xs[0], xs[1], xs[2], aa), (ys[0], ys[1], ys[2], ab)
+
+
+def blend_result(row: Sequence[float], space: str) -> Rgba:
+    """Steps 4-5 for a blended row of :func:`blend_ends` columns: the hue wrapped into
+    [0, 360), the other coordinates divided by the blended alpha (unless it is 0), converted
+    to sRGB and clipped: RGBA on 0-255.
+
+    >>> blend_result((-60.0, 0.75, 0.75, 0.75), "hsv")
+    (255.0, 0.0, 255.0, 191.25)
+    """
+    alpha = row[3]
+    div = alpha if alpha != 0.0 else 1.0
+    hi = HUE_INDEX.get(space, -1)
+    o0 = row[0] % 360.0 if hi == 0 else row[0] / div
+    o1 = row[1] / div
+    o2 = row[2] % 360.0 if hi == 2 else row[2] / div
+    r, g, bb = from_space_scalar(o0, o1, o2, space)
+    return (_clip255(r), _clip255(g), _clip255(bb), _clip255(alpha))
+
+
 def mix_scalar(a: Rgba, b: Rgba, t: float, space: str, hue: str) -> Rgba:
-    """Blend two RGBA colours (0-255) at ``t`` in ``space``: pure Python, clipped RGBA out."""
+    """Blend two RGBA colours (0-255) at ``t`` in ``space``: pure Python, clipped RGBA out;
+    ``blend_result((1 - t)·x + t·y)`` with ``x, y = blend_ends(a, b)``."""
     if t == 0.0:
         return a
     if t == 1.0:
         return b
-    x = to_space_scalar(a[0] / 255.0, a[1] / 255.0, a[2] / 255.0, space)
-    y = to_space_scalar(b[0] / 255.0, b[1] / 255.0, b[2] / 255.0, space)
-    aa, ab = a[3] / 255.0, b[3] / 255.0
+    x, y = blend_ends(a, b, space, hue)
     s = 1.0 - t
-    alpha = s * aa + t * ab
-    div = alpha if alpha != 0.0 else 1.0
-    hi = HUE_INDEX.get(space, -1)
-    if hi < 0:  # rgb, linear, oklab: no hue, nothing missing; unrolled for speed
-        o0 = (s * x[0] * aa + t * y[0] * ab) / div
-        o1 = (s * x[1] * aa + t * y[1] * ab) / div
-        o2 = (s * x[2] * aa + t * y[2] * ab) / div
-    else:
-        out = []
-        for i in range(3):
-            xi, yi = x[i], y[i]
-            if xi != xi or yi != yi:  # NaN: a missing component (see _carry)
-                xi, yi = _carry(xi, yi)
-            if i == hi:
-                xi, yi = fix_hue(xi, yi, hue)
-                out.append((s * xi + t * yi) % 360.0)
-            else:
-                out.append((s * xi * aa + t * yi * ab) / div)  # premultiplied, then divided
-        o0, o1, o2 = out
-    r, g, bb = from_space_scalar(o0, o1, o2, space)
-    return (_clip255(r), _clip255(g), _clip255(bb), _clip255(alpha))
+    return blend_result(
+        (s * x[0] + t * y[0], s * x[1] + t * y[1], s * x[2] + t * y[2], s * x[3] + t * y[3]),
+        space,
+    )
 
 
 def mix_array(a: FloatArray, b: FloatArray, t: FloatArray, space: str, hue: str) -> FloatArray:

@@ -15,10 +15,18 @@ import pygame
 
 from tweenlib.interpolate._checks import knob
 from tweenlib.interpolate.color import lerp_color
+from tweenlib.interpolate.prepared import Components, Prepared, prepare_color, with_prepare
 from tweenlib.interpolate.registry import register_default
 from tweenlib.pygame_glue.rects import FRect, Rect, lerp_rect
 
-__all__ = ["as_color", "keep_type", "lerp_pg_color", "lerp_vector"]
+__all__ = [
+    "as_color",
+    "keep_type",
+    "lerp_pg_color",
+    "lerp_vector",
+    "prepare_pg_color",
+    "prepare_vector",
+]
 
 Vector2 = pygame.math.Vector2
 _VECTORS = (Vector2, pygame.math.Vector3)
@@ -76,6 +84,31 @@ def lerp_pg_color(a: Any, b: Any, t: Any) -> Any:
     return lerp_color(a, b, t)
 
 
+def prepare_vector(a: Any, b: Any) -> Prepared:
+    """:func:`lerp_vector` prepared (:mod:`tweenlib.interpolate.prepared`): one column per
+    component, ``type(a)`` back; ``at(t)`` is bit for bit what ``lerp_vector`` gives.
+
+    >>> p = prepare_vector(pygame.Vector2(0, 0), (10, 20))
+    >>> p.at(0.25), p.end_columns, p.from_columns([1.0, 2.0])
+    (Vector2(2.5, 5), (10.0, 20.0), Vector2(1, 2))
+    """
+    lerp_vector(a, b, 0.5)  # its checks and messages
+    cls = type(a)
+    return Components(a, b, tuple(a), tuple(b), lambda row: cls(*row))
+
+
+def prepare_pg_color(a: Any, b: Any) -> Prepared:
+    """:func:`lerp_pg_color` prepared: HSV, shorter hue (:func:`prepare_color`); a colour
+    name, hex string or int ``b`` is read by ``pygame.Color`` first (``at(1.0)`` is that Color).
+
+    >>> prepare_pg_color(pygame.Color(255, 0, 0), "lime").at(0.5)
+    Color(255, 255, 0, 255)
+    """
+    if isinstance(b, (str, int)) and not isinstance(b, bool):
+        b = as_color("b", b)
+    return prepare_color(a, b)
+
+
 def as_color(name: str, value: Any) -> pygame.Color:
     """``pygame.Color(value)``, or the error naming ``name`` and showing the value."""
     try:
@@ -104,6 +137,8 @@ def keep_type(cls: type) -> Callable[[Any], Any]:
     return write
 
 
+with_prepare(lerp_vector, prepare_vector)
+with_prepare(lerp_pg_color, prepare_pg_color)
 register_default(pygame.math.Vector2, lerp_vector)
 register_default(pygame.math.Vector3, lerp_vector)
 register_default(pygame.Color, lerp_pg_color)
