@@ -12,6 +12,7 @@ import pytweening
 from hypothesis import given
 from hypothesis import strategies as st
 
+from tweenlib.interpolate import lerp_color
 from tweenlib.tween import Sequence, Tween
 
 times = st.floats(0.0, 1.0)
@@ -383,3 +384,33 @@ def test_values_of_magnitude_1e308_do_not_overflow(ease: str) -> None:
     values = tw.value_at(np.linspace(0.0, 1.0, 257))
     assert np.isfinite(values).all()
     assert all(math.isfinite(tw.value_at(float(t))) for t in np.linspace(0.0, 1.0, 33))
+
+
+# --- colour tweens (space=) ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("space", ["hsv", "rgb", "linear", "oklab", "oklch"])
+def test_tween_space_blends_tuples_and_hex_as_colours(space: str) -> None:
+    tw = Tween((255, 0, 0), (0, 0, 255), 1.0, space=space)
+    assert tw.value_at(0.3) == lerp_color((255, 0, 0), (0, 0, 255), 0.3, space=space)
+    hx = Tween("#ff0000", "#0000FF", 1.0, space=space)
+    assert hx.value_at(0.3) == lerp_color("#ff0000", "#0000ff", 0.3, space=space)
+    hx.update(1.0)
+    assert hx.value == "#0000FF" and hx.value_at(0.0) == "#ff0000"
+    rows = hx.value_at(np.array([0.0, 0.3, 1.0]))
+    assert rows.shape == (3, 3) and rows[2].tolist() == [0.0, 0.0, 255.0]
+
+
+def test_tween_hex_strings_tween_without_space() -> None:
+    tw = Tween("#ff0000", "#00ff00", 2.0)
+    tw.update(1.0)
+    assert tw.value == "#ffff00"  # hsv by default, written back as a hex string
+
+
+def test_tween_bad_space_names_it() -> None:
+    with pytest.raises(ValueError, match=r"space must be one of.*did you mean 'oklab'"):
+        Tween((0, 0, 0), (1, 1, 1), 1.0, space="oklba")
+    with pytest.raises(TypeError, match="not both"):
+        Tween((0, 0, 0), (1, 1, 1), 1.0, space="rgb", interpolator=lambda a, b, t: a)
+    with pytest.raises(TypeError, match=r"Tween cannot blend 1.0 -> 2.0.*a must be"):
+        Tween(1.0, 2.0, 1.0, space="rgb")

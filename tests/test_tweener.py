@@ -11,6 +11,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from tweenlib.interpolate import lerp_color
 from tweenlib.tween import PropTween, Sequence, Tween, Tweener
 
 
@@ -112,7 +113,6 @@ def test_relative_values() -> None:
 
 def test_tuple_and_colour_attributes() -> None:
     """Any interpolable attribute: tuples component-wise, colour strings with lerp_color."""
-    from tweenlib.interpolate import lerp_color
 
     class Thing:
         pos = (0.0, 0.0)
@@ -553,3 +553,21 @@ def test_a_raising_callback_leaves_the_tweener_consistent() -> None:
     assert len(tw) == 1 and box.x == 1.0
     tw.update(0.25)
     assert other.x == 0.5
+
+
+def test_to_with_space_blends_the_attribute_as_a_colour() -> None:
+    class Lamp:
+        def __init__(self) -> None:
+            self.tint = (255, 0, 0)
+            self.hexed = "#ff0000"
+
+    lamp, tw = Lamp(), Tweener()
+    tw.to(lamp, {"tint": (0, 0, 255), "hexed": "#0000ff"}, 1.0, space="oklab")
+    tw.update(0.25)
+    assert lamp.tint == lerp_color((255, 0, 0), (0, 0, 255), 0.25, space="oklab")
+    assert lamp.hexed == lerp_color("#ff0000", "#0000ff", 0.25, space="oklab")
+    assert isinstance(lamp.hexed, str)
+    tw.update(1.0)
+    assert lamp.tint == (0, 0, 255) and lamp.hexed == "#0000ff"
+    with pytest.raises(ValueError, match="space must be one of"):
+        tw.to(lamp, {"tint": (0, 0, 0)}, 1.0, space="lab")

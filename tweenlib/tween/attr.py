@@ -1,7 +1,9 @@
 """``PropTween``: a tween that writes attributes of a target object.
 
 Each property ``path`` blends from its start to its end value with the tween's ease,
-``value = interpolate(start, end, ease(p))``, exact at the ends as in :class:`Tween`. Which
+``value = interpolate(start, end, ease(p))``, exact at the ends as in :class:`Tween`; the ends
+are prepared once when the tween starts (:func:`tweenlib.interpolate.prepare`), as colours
+in ``space`` when it is given (tuples and hex strings) or when they are hex strings. Which
 values are given and which are read from the target depends on the mode:
 
 - ``"to"``: the end is given; the start is read when the tween *starts* (after its delay);
@@ -29,7 +31,8 @@ from collections.abc import Callable
 from typing import Any
 
 from tweenlib._validate import choice, is_finite_value, non_negative
-from tweenlib.tween._deps import interpolator_for, resolve_ease
+from tweenlib.interpolate import Prepared
+from tweenlib.tween._deps import resolve_ease
 from tweenlib.tween.animation import LOOP_DUST, Animation, Sink
 from tweenlib.tween.props import (
     add_offset,
@@ -41,7 +44,7 @@ from tweenlib.tween.props import (
     watches_alive,
     writer_for,
 )
-from tweenlib.tween.tween import check_interpolable
+from tweenlib.tween.tween import check_space, prepare_ends
 
 __all__ = ["MODES", "PropTween"]
 
@@ -70,10 +73,10 @@ class _Prop:
         "floats",
         "given",
         "given_start",
-        "interp",
         "name",
         "parts",
         "path",
+        "prep",
         "rel",
         "start",
         "writer",
@@ -85,7 +88,7 @@ class _Prop:
         self.given_start: Any = None
         self.start: Any = None
         self.end: Any = None
-        self.interp: Callable[[Any, Any, float], Any] | None = None
+        self.prep: Prepared | None = None  # the ends prepared when the tween starts
         self.floats: tuple[float, float] | None = None  # numbers with the default blend
         self.writer: Callable[[Any], Any] | None = None  # see props.register_writer
 
@@ -121,6 +124,7 @@ class PropTween(Animation):
         "_mode",
         "_props",
         "_ref",
+        "_space",
         "_type_name",
     )
 
@@ -135,6 +139,7 @@ class PropTween(Animation):
         start_props: dict[str, Any] | None = None,
         relative: bool = False,
         interpolator: Callable[[Any, Any, float], Any] | None = None,
+        space: str | None = None,
         delay: Any = 0.0,
         repeat: Any = 0,
         yoyo: Any = False,
@@ -159,8 +164,10 @@ class PropTween(Animation):
             raise TypeError(f"relative must be a bool, got {relative!r}")
         if interpolator is not None and not callable(interpolator):
             raise TypeError(f"interpolator must be callable, got {interpolator!r}")
+        check_space(space, interpolator)
         self._ease = resolve_ease(ease)
         self._interp_opt = interpolator
+        self._space = space
         self._mode = mode
         self._props = self._check_props(target, props, start_props, relative)
         self._ref = make_ref(target)
@@ -197,8 +204,7 @@ class PropTween(Animation):
                 _check_kind(path, current, prop.given_start)
             prop.writer = writer_for(target, parts)
             a, b = self._ends(prop, current)
-            interp = self._interp_opt or interpolator_for(a)
-            check_interpolable(f"property {path!r}", interp, a, b)
+            self._prepare(prop, a, b)  # a trial: refuses what cannot blend, now
             out.append(prop)
         return out
 
@@ -239,13 +245,16 @@ class PropTween(Animation):
         obj = self._ref()
         out = {}
         for prop in self._props:
-            if prop.interp is not None:
-                a, b, interp = prop.start, prop.end, prop.interp
+            if prop.prep is not None:
+                a, b, prep = prop.start, prop.end, prop.prep
             else:
                 a, b = self._ends(prop, get_path(obj, prop.parts))
-                interp = self._interp_opt or interpolator_for(a)
-            out[prop.path] = a if p <= 0.0 else b if p >= 1.0 else interp(a, b, e)
+                prep = self._prepare(prop, a, b)
+            out[prop.path] = a if p <= 0.0 else b if p >= 1.0 else prep.at(e)
         return out
+
+    def _prepare(self, prop: _Prop, a: Any, b: Any) -> Prepared:
+        return prepare_ends(f"property {prop.path!r}", a, b, self._space, self._interp_opt)
 
     def _target(self) -> Any:
         """The target, or None (and the tween ends silently) if it is gone."""
@@ -262,7 +271,7 @@ class PropTween(Animation):
         if obj is None:
             return
         for prop in self._props:
-            if prop.interp is None:  # read once: restart and seek keep the values read
+            if prop.prep is None:  # read once: restart and seek keep the values read
                 prop.writer = writer_for(obj, prop.parts)
                 start, end = self._ends(prop, get_path(obj, prop.parts))
                 for label, v in (("start", start), ("end", end)):
@@ -272,8 +281,9 @@ class PropTween(Animation):
                             f"tween starts, got {v!r} (read from the target)"
                         )
                 prop.start, prop.end = start, end
-                prop.interp = self._interp_opt or interpolator_for(prop.start)
-                if self._interp_opt is None and _real(prop.start) and _real(prop.end):
+                prop.prep = self._prepare(prop, start, end)
+                plain = self._interp_opt is None and self._space is None
+                if plain and _real(prop.start) and _real(prop.end):
                     prop.floats = (float(prop.start), float(prop.end))
         if self._hook is not None:
             self._hook(self)
@@ -282,7 +292,7 @@ class PropTween(Animation):
         obj = self._target()
         if obj is None:
             return
-        if self._props and self._props[0].interp is None:
+        if self._props and self._props[0].prep is None:
             self._begin()  # reached a state by a jump before it ever started
         p = self._cycle_time(t)
         if p <= 0.0:
@@ -301,8 +311,8 @@ class PropTween(Animation):
             if f is not None:  # what interpolate gives for numbers, minus the checks
                 prop.set(obj, (1.0 - e) * f[0] + e * f[1])
             else:
-                assert prop.interp is not None
-                prop.set(obj, prop.interp(prop.start, prop.end, e))
+                assert prop.prep is not None
+                prop.set(obj, prop.prep.at(e))
 
     def _sync(self, sink: Sink) -> float:
         """A short path for a running one-play tween at normal speed (any properties,

@@ -12,30 +12,57 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import numpy as np
 
-from tweenlib._validate import finite_array, non_negative
+from tweenlib._validate import choice, finite_array, non_negative
+from tweenlib.interpolate import SPACES, Prepared, lerp_color, prepare
 from tweenlib.tween._clock import Event, fire
 from tweenlib.tween._deps import interpolator_for, resolve_ease
 from tweenlib.tween.animation import LOOP_DUST, Animation, Sink
 from tweenlib.typing import FloatArray
 
-__all__ = ["Tween", "check_interpolable"]
+__all__ = ["Tween", "check_space", "prepare_ends"]
 
 
-def check_interpolable(
-    name: str, interp: Callable[[Any, Any, float], Any], a: Any, b: Any
-) -> None:
-    """Refuse NaN/inf numbers and values ``interp`` cannot blend, naming ``name``."""
+def check_space(space: Any, interpolator: Any) -> None:
+    """Refuse a ``space`` that is not a colour space (naming the closest), or one given
+    together with an ``interpolator``."""
+    if space is None:
+        return
+    choice("space", space, SPACES)
+    if interpolator is not None:
+        raise TypeError(
+            f"give interpolator or space, not both: interpolator={interpolator!r}, space={space!r}"
+        )
+
+
+def prepare_ends(
+    name: str, a: Any, b: Any, space: str | None, interpolator: Callable[..., Any] | None
+) -> Prepared:
+    """``prepare(a, b, space=..., interpolator=...)``, refusing NaN/inf numbers and values it
+    cannot blend with an error naming ``name``."""
     for label, v in (("start", a), ("end", b)):
         if isinstance(v, float) and not math.isfinite(v):
             raise ValueError(f"{name} {label} value must be finite, got {v!r}")
     try:
-        interp(a, b, 0.5)  # a trial blend: catches mismatched kinds before the first frame
+        return prepare(a, b, space=space, interpolator=interpolator)
     except (TypeError, ValueError) as exc:
         raise type(exc)(f"{name} cannot blend {a!r} -> {b!r}: {exc}") from None
+
+
+def batch_interpolator(
+    start: Any, space: str | None, interpolator: Callable[..., Any] | None
+) -> Callable[..., Any]:
+    """The ``fn(a, b, t)`` for an ndarray of ``t`` (``value_at`` with an array): the given
+    one, ``lerp_color`` in ``space`` for colours, else ``interpolator_for(start)``."""
+    if interpolator is not None:
+        return interpolator
+    if space is not None or isinstance(start, str):
+        return partial(lerp_color, space=space or "hsv")
+    return interpolator_for(start)
 
 
 def _real(v: Any) -> bool:
@@ -45,9 +72,14 @@ def _real(v: Any) -> bool:
 class Tween(Animation):
     """A value tween: ``value = interpolate(start, end, ease(p))`` over ``duration`` seconds.
 
-    ``ease`` is anything :func:`tweenlib.easing.get` accepts; ``interpolator`` defaults to
-    ``tweenlib.interpolate.interpolator_for(start)`` (resolved once, here). ``repeat=-1``
-    repeats forever; ``yoyo`` plays odd loops backwards.
+    ``ease`` is anything :func:`tweenlib.easing.get` accepts; the ends are prepared once,
+    here, by :func:`tweenlib.interpolate.prepare` with ``interpolator`` (default: the one for
+    ``type(start)``) or, with ``space`` (one of ``SPACES``) or hex-string ends, as colours
+    (``lerp_color(start, end, e, space)``). ``repeat=-1`` repeats forever; ``yoyo`` plays odd
+    loops backwards.
+
+    >>> Tween((255, 0, 0), "#0000ff", 1.0, space="oklab").value_at(0.5)
+    (140, 83, 162)
 
     >>> tw = Tween(0.0, 100.0, 2.0, delay=1.0)
     >>> tw.update(2.0); tw.value
@@ -57,7 +89,7 @@ class Tween(Animation):
     (100.0, 3.0)
     """
 
-    __slots__ = ("_ease", "_end", "_floats", "_interp", "_quick", "_start", "_value")
+    __slots__ = ("_ease", "_end", "_floats", "_interp", "_prep", "_quick", "_start", "_value")
 
     def __init__(
         self,
@@ -70,6 +102,7 @@ class Tween(Animation):
         repeat: Any = 0,
         yoyo: Any = False,
         interpolator: Callable[[Any, Any, float], Any] | None = None,
+        space: str | None = None,
         on_start: Any = None,
         on_update: Any = None,
         on_repeat: Any = None,
@@ -89,13 +122,14 @@ class Tween(Animation):
         self._ease = resolve_ease(ease)
         if interpolator is not None and not callable(interpolator):
             raise TypeError(f"interpolator must be callable, got {interpolator!r}")
-        self._interp = interpolator if interpolator is not None else interpolator_for(start)
-        check_interpolable("Tween", self._interp, start, end)
+        check_space(space, interpolator)
+        self._prep = prepare_ends("Tween", start, end, space, interpolator)
+        self._interp = batch_interpolator(start, space, interpolator)
         self._start, self._end, self._value = start, end, start
         # Plain numbers with the default blend: (1 − e)·a + e·b inline, checked once here.
         self._floats = (
             (float(start), float(end))
-            if interpolator is None and _real(start) and _real(end)
+            if interpolator is None and space is None and _real(start) and _real(end)
             else None
         )
         # The short path of update(): one play of numbers, nothing to call per frame.
@@ -152,9 +186,12 @@ class Tween(Animation):
         if self._floats is not None:
             a, b = self._floats
             return np.where(p <= 0.0, a, np.where(p >= 1.0, b, (1.0 - e) * a + e * b))
-        out = np.array(self._interp(self._start, self._end, e), dtype=np.float64)  # type: ignore[arg-type]
-        out[p <= 0.0] = np.asarray(self._start, dtype=np.float64)
-        out[p >= 1.0] = np.asarray(self._end, dtype=np.float64)
+        out = np.array(self._interp(self._start, self._end, e), dtype=np.float64)
+        a, b = self._start, self._end
+        if isinstance(a, str) or isinstance(b, str):  # hex colours: their rows on 0-255
+            a, b = self._interp(a, b, np.array([0.0, 1.0]))
+        out[p <= 0.0] = np.asarray(a, dtype=np.float64)
+        out[p >= 1.0] = np.asarray(b, dtype=np.float64)
         return out
 
     def _value_at(self, t: float) -> Any:
@@ -167,7 +204,7 @@ class Tween(Animation):
         if self._floats is not None:
             a, b = self._floats
             return (1.0 - e) * a + e * b  # what interpolate gives for numbers, minus checks
-        return self._interp(self._start, self._end, e)
+        return self._prep.at(e)
 
     def _settle(self, t: float, sink: Sink) -> None:
         self._value = self._value_at(t)

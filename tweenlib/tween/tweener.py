@@ -57,6 +57,7 @@ OPTIONS = (
     "repeat",
     "yoyo",
     "interpolator",
+    "space",
     "relative",
     "overwrite",
     "on_start",
