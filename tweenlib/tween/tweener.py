@@ -61,6 +61,7 @@ OPTIONS = (
     "repeat",
     "yoyo",
     "interpolator",
+    "space",
     "relative",
     "overwrite",
     "on_start",
