@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from tests.strategies import points, unit
@@ -41,8 +42,11 @@ def test_uniform_velocity_is_half_the_neighbour_chord_to_the_bit(pts: list) -> N
 
 @given(points(2, min_size=3), st.floats(min_value=0.0, max_value=1.0))
 def test_cardinal_velocity_is_scaled_by_one_minus_tension(pts: list, tension: float) -> None:
-    """V[N] == (1 − tension)(P[N+1] − P[N−1]) / 2 exactly; tension 1 gives zero."""
+    """V[N] == (1 − tension)(P[N+1] − P[N−1]) / 2 exactly; tension 1 gives zero.
+    (Exact in the normal range: halving a subnormal chord rounds, so those are left out.)"""
     P = np.array(pts)
+    chords = np.abs(P[2:] - P[:-2])
+    assume(((chords == 0.0) | (chords >= 4 * sys.float_info.min)).all())
     z = _zeros(len(P))
     out, inc = kb_velocities(P, np.full(len(P), tension), z, z)
     expected = (1 - tension) * (P[2:] - P[:-2]) / 2
