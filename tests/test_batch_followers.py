@@ -454,7 +454,7 @@ def test_bad_ids_speeds_and_dt():
         batch.set_speed([0], math.nan)
     with pytest.raises(TypeError, match=r"ids must be integer row ids"):
         batch.remove([0.0])
-    with pytest.raises(ValueError, match=r"id\[0\] = 9 is not a row"):
+    with pytest.raises(ValueError, match=r"^id = 9 is not a row"):
         batch.index_of(9)
     with pytest.raises(ValueError, match=r"dt must be >= 0, got -1"):
         batch.update(-1.0)

@@ -6,6 +6,11 @@
 - :class:`FollowerBatch` — N path followers (distance, speed, mode, lateral offset per row),
   positions and angles as arrays, as :class:`~tweenlib.follow.PathFollower` gives them.
 
+Both run stand-alone (``update(dt)`` each frame) or driven by a ``Tweener`` through the
+:class:`Driven` protocol (``bind``, ``drive``, ``unbind``, ``kill``), and both name rows by
+the same id model (ids from a counter, never reused; ``index_of``, ``finished``,
+``looped``): see :mod:`tweenlib.batch._driven`.
+
 >>> from tweenlib.batch import TweenBatch
 >>> batch = TweenBatch(width=2)
 >>> ids = batch.add_many([(0, 0), (0, 0)], [(10, 20), (4, 4)], [1.0, 2.0], ["linear", "in_quad"])
@@ -16,7 +21,8 @@
 
 from __future__ import annotations
 
+from tweenlib.batch._driven import Driven
 from tweenlib.batch.followers import FollowerBatch
 from tweenlib.batch.tweens import TweenBatch
 
-__all__ = ["FollowerBatch", "TweenBatch"]
+__all__ = ["Driven", "FollowerBatch", "TweenBatch"]

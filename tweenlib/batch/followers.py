@@ -52,11 +52,12 @@ import numpy as np
 import numpy.typing as npt
 
 from tweenlib._follow_core import MODES, ZERO_SPEED, check_path, headings, unit_tangents
-from tweenlib._validate import non_negative, positive
+from tweenlib._validate import positive
 from tweenlib.batch import _inputs as check
 from tweenlib.batch._arc_lookup import INVERSIONS, ArcLookup
+from tweenlib.batch._driven import DrivenBatch
 from tweenlib.batch._inputs import COLUMNS
-from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE
+from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, check_dt
 from tweenlib.typing import FloatArray
 
 __all__ = ["COLUMNS", "FollowerBatch"]
@@ -77,7 +78,7 @@ _EMPTY = np.zeros(0, dtype=np.int64)
 _PLACED = frozenset({"pos", "ang", "dist"})
 
 
-class FollowerBatch:
+class FollowerBatch(DrivenBatch):
     """N followers on one path (or a few), advanced together as arrays.
 
     ``paths``: one path or a sequence of paths (any :class:`~tweenlib.follow.FollowPath`
@@ -173,6 +174,7 @@ class FollowerBatch:
         Checked in plain Python and staged (a few µs, no numpy call): staged rows are stored
         together, in order, by the next call that reads or changes the batch.
         """
+        self._refuse_if_killed("add")
         row = self._check_single(speed, start, mode, lateral_offset, angle_offset, path)
         self._staged.append(row)
         return self._next_id + len(self._staged) - 1
@@ -236,6 +238,7 @@ class FollowerBatch:
         columns are the first ``w`` of :data:`COLUMNS`; they replace those keywords. A bad
         value raises ``ValueError`` naming its row and column, and nothing is added.
         """
+        self._refuse_if_killed("add_many")
         self._apply_staged()  # ids stay in the order of the calls
         cols = check.columns(speed, start, lateral_offset, angle_offset)
         m = check.row_count({**cols, "mode": mode, "path": path})
@@ -246,7 +249,7 @@ class FollowerBatch:
         pidx = self._path_index(path, m)
         self._check_rows(num, modes, pidx)
         rows = self._write(num, modes, pidx, m)  # placed on the next read or update (_flush)
-        return np.array(self._cols["id"][rows])
+        return np.array(self._cols["id"][rows], dtype=np.int64)
 
     def _path_index(self, path: Any, m: int) -> npt.NDArray[np.intp]:
         raw = np.asarray(path)
@@ -334,7 +337,8 @@ class FollowerBatch:
     def remove(self, ids: Any) -> None:
         """Remove the rows with these ids (the others keep their order). An id that is not
         a row raises ``ValueError`` naming it, and nothing is removed."""
-        slots = self._slots(ids, "ids")
+        self._apply_staged()
+        slots = self._rows_of(ids, distinct=True)
         keep = np.ones(self._n, dtype=bool)
         keep[slots] = False
         left = int(keep.sum())
@@ -343,50 +347,30 @@ class FollowerBatch:
         self._pending = int(keep[: self._pending].sum())  # the added rows stay a suffix
         self._n = left
 
-    def _slots(self, ids: Any, name: str, distinct: bool = True) -> npt.NDArray[np.intp]:
-        """Row indices of ``ids`` (ids are increasing in row order: a binary search);
-        ``distinct``: an id given twice is refused (remove, set_speed; not a lookup)."""
+    def _sync(self) -> None:
         self._apply_staged()
-        arr = check.id_array(name, ids)
-        if arr.size == 0:
-            return np.zeros(0, dtype=np.intp)
+
+    def _find(self, ids: IntArray) -> IntArray:
+        """Rows of ``ids``, -1 where not live: the id column is increasing in row order
+        (rows keep their order), so it is its own index, searched by bisection."""
         have = self._cols["id"][: self._n]
-        slots = np.searchsorted(have, arr)
+        slots = np.searchsorted(have, ids)
         found = slots < self._n
-        found[found] = have[slots[found]] == arr[found]
-        if not found.all():
-            j = int(np.argmax(~found))
-            raise ValueError(
-                f"{name}[{j}] = {int(arr[j])} is not a row of this batch (never added, or "
-                f"removed); the batch has {self._n} rows"
-            )
-        if distinct:
-            check.distinct(name, arr)
-        return slots.astype(np.intp)
-
-    def index_of(self, ids: Any) -> Any:
-        """The row (into ``positions``, ``angles``...) of each id: an int for an int, an
-        array for an array (as ``TweenBatch.index_of``)."""
-        if np.ndim(ids) == 0:
-            return int(self._slots(np.asarray([ids]), "id", distinct=False)[0])
-        return self._slots(ids, "ids", distinct=False)
-
-    def __contains__(self, row_id: object) -> bool:
-        if isinstance(row_id, bool) or not isinstance(row_id, (int, np.integer)):
-            return False
-        self._apply_staged()
-        have = self._cols["id"][: self._n]
-        i = int(np.searchsorted(have, row_id))
-        return i < self._n and int(have[i]) == int(row_id)
+        found[found] = have[slots[found]] == ids[found]
+        return np.where(found, slots, -1).astype(np.int64)
 
     # -- time -------------------------------------------------------------------------------
-    def update(self, dt: float) -> None:
-        """Advance every row by ``dt`` seconds (>= 0); ``dt == 0`` changes nothing.
+    def _clear_reports(self) -> None:
+        self._finished = self._looped = self._loop_counts = _EMPTY
+
+    def _advance(self, dt: Any) -> None:
+        """``update(dt)``: advance every row by ``dt`` seconds (>= 0); ``dt == 0`` changes
+        nothing.
 
         Afterwards ``finished`` and ``looped`` hold the ids of rows that reached their end
         ("once") or passed a lap end or turn ("loop", "pingpong") in this update.
         """
-        step = non_negative("dt", dt)
+        step = check_dt(dt)
         before = self._hi + self._lo
         if before + step > check.MAX_TIME:
             raise ValueError(
@@ -394,7 +378,7 @@ class FollowerBatch:
                 f"the largest float (time is {before!r})"
             )
         self._apply_staged()  # before the clock moves: staged rows start now
-        self._finished = self._looped = self._loop_counts = _EMPTY
+        self._clear_reports()
         if step == 0.0:
             return
         hi = self._hi
@@ -408,7 +392,8 @@ class FollowerBatch:
     def set_speed(self, ids: Any, speed: Any) -> None:
         """Change the speed of rows from now on (a number or one per id); each phase is
         rebased at the current point, as ``PathFollower.speed = v`` does."""
-        slots = self._slots(ids, "ids")
+        self._apply_staged()
+        slots = self._rows_of(ids, distinct=True)
         sp = check.per_id("speed", speed, slots.size)
         check.check_finite("speed", sp)
         c = self._cols

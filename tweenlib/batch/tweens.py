@@ -50,6 +50,7 @@ import numpy as np
 
 from tweenlib._validate import non_negative
 from tweenlib.batch import _inputs as check
+from tweenlib.batch._driven import DrivenBatch
 from tweenlib.batch._phase import LOOP_DUST, end_margin, locate, loop_origin, loop_threshold, split
 from tweenlib.batch._rows import IntArray, Rows
 from tweenlib.easing import Steps, linear
@@ -123,7 +124,7 @@ def _duration(value: float, name: str = "duration") -> float:
     return value
 
 
-class TweenBatch:
+class TweenBatch(DrivenBatch):
     """N tweens of values ``width`` numbers wide, as arrays; see the module docstring.
 
     ``space=None`` blends plain numbers (scalars, positions, any width); a colour space name
@@ -219,12 +220,6 @@ class TweenBatch:
         self._sync()
         return self._rows.n
 
-    def __contains__(self, row_id: object) -> bool:
-        if isinstance(row_id, bool) or not isinstance(row_id, (int, np.integer)):
-            return False
-        self._sync()
-        return self._rows.index.find_one(int(row_id)) >= 0
-
     @property
     def values(self) -> FloatArray:
         """The current values, ``(N, width)``, row ``i`` for id ``ids[i]``: a read-only view
@@ -290,37 +285,16 @@ class TweenBatch:
             self._report = None
         return self._reports
 
-    def index_of(self, ids: Any) -> Any:
-        """The row of each id in :attr:`values` (an int for an int, an array for an array).
-
-        >>> batch = TweenBatch()
-        >>> ids = batch.add_many([0.0, 1.0], [1.0, 2.0], 1.0)
-        >>> batch.index_of(int(ids[1])), batch.index_of(ids).tolist()
-        (1, [0, 1])
-        """
-        self._sync()
-        if np.ndim(ids) == 0:
-            return int(self._positions("id", np.asarray([ids]), scalar=True)[0])
-        return self._positions("ids", np.asarray(ids), scalar=False)
-
     def value_of(self, row_id: Any) -> tuple[float, ...]:
         """The current value of one row as a tuple of ``width`` floats."""
+        if np.ndim(row_id) != 0:
+            raise TypeError(f"row_id must be one id, got {row_id!r}")
         self._sync()
-        i = int(self._positions("id", np.asarray([row_id]), scalar=True)[0])
+        i = int(self._rows_of(row_id)[0])
         return tuple(self._rows.cols[self._block(_VALUE), i].tolist())
 
-    def _positions(self, name: str, ids: Any, scalar: bool) -> IntArray:
-        """Row positions of ``ids``, or ``ValueError`` naming the first id not in the batch."""
-        ids = check.id_array(name, ids)
-        pos = self._rows.index.find(ids)
-        bad = pos < 0
-        if bad.any():
-            i = int(np.flatnonzero(bad)[0])
-            where = name if scalar else f"{name}[{i}]"
-            raise ValueError(
-                f"{where} = {int(ids[i])} is not a row of this batch (removed or never added)"
-            )
-        return pos
+    def _find(self, ids: IntArray) -> IntArray:
+        return self._rows.index.find(ids)
 
     # ------------------------------------------------------------------ rows
     def add(
@@ -337,6 +311,7 @@ class TweenBatch:
         """Add one tween; return its row id. Arguments as ``Tween``'s (``ease``: a built-in
         name or easing, ``cubic_bezier``/``steps``, or a factory easing such as ``back(2)``).
         """
+        self._refuse_if_killed("add")
         row = (
             self._row("start", start),
             self._row("end", end),
@@ -411,6 +386,7 @@ class TweenBatch:
         >>> batch.add_many([(0, 0), (1, 1)], (10, 10), [1.0, 2.0], ["linear", "in_quad"]).tolist()
         [0, 1]
         """
+        self._refuse_if_killed("add_many")
         specs = eases if isinstance(eases, (list, tuple, np.ndarray)) else None
         m = self._count(starts, ends, durations, specs, delays, repeats, yoyos)
         w, ch = self._width, self._space is not None
@@ -521,17 +497,15 @@ class TweenBatch:
             self._doomed.append(np.array([at], dtype=np.int64))  # one row: no numpy checks
             index.drop(np.array([ids], dtype=np.int64))
             return
-        scalar = np.ndim(ids) == 0
-        arr = np.asarray([ids] if scalar else ids)
-        pos = self._positions("id" if scalar else "ids", arr, scalar)
-        check.distinct("ids", check.id_array("ids", arr))
+        pos = self._rows_of(ids, distinct=True)
         index.drop(self._rows.ids[pos])  # gone for every lookup from now on
         self._doomed.append(pos)  # the rows themselves go at the next _sync
 
     # ------------------------------------------------------------------ driving
-    def update(self, dt: Any) -> None:
-        """Advance every row by ``dt`` seconds (finite, >= 0) and recompute :attr:`values`;
-        :attr:`finished`, :attr:`looped` and :attr:`loop_counts` report this update."""
+    def _advance(self, dt: Any) -> None:
+        """``update(dt)``: advance every row by ``dt`` seconds (finite, >= 0) and recompute
+        :attr:`values`; :attr:`finished`, :attr:`looped` and :attr:`loop_counts` report this
+        update."""
         step = check_dt(dt)
         if self._clock.now + step > check.MAX_TIME:
             raise ValueError(
@@ -539,7 +513,7 @@ class TweenBatch:
                 f"the largest float (time is {self._clock.now!r})"
             )
         self._sync()
-        self._report, self._reports = None, (_NO_IDS, _NO_IDS, _NO_IDS)
+        self._clear_reports()
         if step == 0.0:
             return  # as Tween.update(0): nothing moves
         now = self._clock.advance(step)
@@ -548,6 +522,9 @@ class TweenBatch:
             return
         p = self._phase(now, n)
         self._ease_blend(p, n)
+
+    def _clear_reports(self) -> None:
+        self._report, self._reports = None, (_NO_IDS, _NO_IDS, _NO_IDS)
 
     def _phase(self, now: float, n: int) -> FloatArray:
         """Loop fractions ``p`` of every row at ``now``, mirrored for yoyo, in [0, 1]."""

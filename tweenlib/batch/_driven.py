@@ -1,0 +1,228 @@
+"""What :class:`~tweenlib.batch.TweenBatch` and :class:`~tweenlib.batch.FollowerBatch` share:
+being driven, being killed, and the row-id model.
+
+Driving
+-------
+A batch runs stand-alone, its owner calling ``update(dt)`` each frame, or *driven*: a driver
+(a ``Tweener``) takes it with ``bind(driver)`` and then advances it with ``drive(dt,
+driver)``, which does exactly what ``update(dt)`` does. One driver at a time, and one
+binding per driver: ``bind`` raises ``ValueError`` if the batch is bound already, to another
+driver ("already belongs to another Tweener") or to the same one ("already added"), and
+leaves it as it was. While bound, ``update`` raises ``RuntimeError`` (two clocks would
+advance one batch twice a frame) and ``drive`` is refused to anyone but the driver;
+``unbind(driver)`` ends the binding (a no-op for another driver or an unbound batch).
+
+``kill()`` stops a batch for good: from then on ``update`` and ``drive`` check ``dt``, report
+nothing (``finished``, ``looped`` and ``loop_counts`` empty) and return; the values,
+positions and ids stay readable, rows may still be removed, and adding rows raises
+``RuntimeError``. A killed batch stays bound until its driver unbinds it (the driver owns
+the binding and drops killed animations itself), and cannot be bound again.
+
+Row ids
+-------
+The same model in both batches, so a game can keep one id per enemy across them:
+
+- an id is an ``int64`` from the batch's own counter: 0 for the first row, then one more per
+  row, in the order of the ``add`` / ``add_many`` calls (``add_many``'s in argument order);
+  a refused call takes no id, and ids are never reused, so an id names its row for as long
+  as it lives and nothing after. Two batches given the same sequence of adds hand out the
+  same ids;
+- ``ids`` lists the live ids in row order (the order of ``values`` / ``positions``); ids
+  increase in the order rows were added, so ``np.sort(batch.ids)`` is insertion order (a
+  :class:`FollowerBatch` keeps its rows in that order, a :class:`TweenBatch` buckets them by
+  easing: use ``index_of``);
+- ``index_of(ids)``: an int row for a scalar id (a Python or numpy integer, a 0-d array), a
+  flat ``int64`` array of rows for anything else; an id that is not a live row raises
+  ``ValueError`` (``id = 7 is not a row of this batch (never added, or removed)``, or
+  ``ids[2] = 7 …`` naming its place), a non-integer ``TypeError``; ``id in batch`` is True
+  for a live id and False for anything else;
+- ``finished``, ``looped`` (ascending ``int64`` ids) and ``loop_counts`` (``int64``, one per
+  id of ``looped``) report the last ``update`` / ``drive``: rows that reached their end in
+  it, and rows that crossed loop ends in it, each at most once. Only the next update
+  replaces them (``dt = 0`` or a killed batch: empty); adding or removing rows does not, so
+  a row removed after the update is still named;
+- ``done``: per row, in row order; ``len(batch)``: the live rows (rows just added count,
+  removed ones do not); ``capacity``: rows held before the storage doubles;
+  ``id_index_size``: entries of the id → row index, bounded by about twice the most rows
+  held at once, however many were ever added.
+
+Each batch keeps the id store that suits its storage (the lookups differ, the semantics
+do not): a :class:`FollowerBatch`'s rows stay in insertion order, so its id column is
+increasing and is searched directly (no index to maintain on a removal, which compacts the
+rows anyway); a :class:`TweenBatch` moves rows between easing buckets, so it keeps a sorted
+id → row index (:class:`~tweenlib.batch._rows.IdIndex`). The checks and messages are this
+module's.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from tweenlib.batch import _inputs as check
+from tweenlib.batch._rows import IntArray
+from tweenlib.tween.animation import check_dt
+
+__all__ = ["Driven", "DrivenBatch"]
+
+_INT64 = (-(2**63), 2**63)
+
+
+@runtime_checkable
+class Driven(Protocol):
+    """Something a driver (a ``Tweener``) advances: the driving protocol of the batches."""
+
+    @property
+    def driver(self) -> object | None:
+        """The driver bound to it, or None."""
+
+    def bind(self, driver: object) -> None:
+        """Be driven by ``driver``; ``ValueError`` if bound already (nothing changes)."""
+
+    def unbind(self, driver: object) -> None:
+        """Stop being driven by ``driver`` (a no-op for another driver)."""
+
+    def drive(self, dt: float, driver: object) -> None:
+        """Advance by ``dt`` for its bound ``driver`` (``RuntimeError`` for anyone else)."""
+
+    def kill(self) -> None:
+        """Stop for good."""
+
+    @property
+    def killed(self) -> bool:
+        """Whether :meth:`kill` was called."""
+
+
+class DrivenBatch:
+    """The driving protocol and the id lookups of a batch (see the module docstring).
+
+    A batch provides ``_advance(dt)`` (its update), ``_clear_reports()``, ``_sync()``
+    (store pending rows) and ``_find(ids)`` (the row of each id, -1 if not live).
+    """
+
+    # (class defaults: a batch sets them only when they change)
+    _driver: object | None = None
+    _killed: bool = False
+
+    # -- hooks ------------------------------------------------------------------------------
+    def _advance(self, dt: Any) -> None:
+        raise NotImplementedError
+
+    def _clear_reports(self) -> None:
+        raise NotImplementedError
+
+    def _sync(self) -> None:
+        raise NotImplementedError
+
+    def _find(self, ids: IntArray) -> IntArray:
+        raise NotImplementedError
+
+    # -- driving ----------------------------------------------------------------------------
+    @property
+    def driver(self) -> object | None:
+        """The driver that advances this batch (a ``Tweener``), or None when stand-alone."""
+        return self._driver
+
+    @property
+    def killed(self) -> bool:
+        """True once :meth:`kill` was called: updates do nothing from then on."""
+        return self._killed
+
+    def bind(self, driver: object) -> None:
+        """Be driven by ``driver`` from now on (its ``drive`` calls advance this batch).
+
+        ``ValueError`` if the batch is bound already (to ``driver`` or to another) or
+        killed, ``TypeError`` for ``driver=None``; the batch is left as it was.
+        """
+        name = type(self).__name__
+        if driver is None:
+            raise TypeError(f"driver must be the object that drives this {name}, got None")
+        if self._driver is driver:
+            raise ValueError(f"this {name} is already added to {driver!r}")
+        if self._driver is not None:
+            raise ValueError(
+                f"this {name} already belongs to another Tweener ({self._driver!r}); "
+                f"remove it there before adding it to {driver!r}"
+            )
+        if self._killed:
+            raise ValueError(f"this {name} is killed: it cannot be added to {driver!r}")
+        self._driver = driver
+
+    def unbind(self, driver: object) -> None:
+        """Stop being driven by ``driver``; a no-op if ``driver`` is not the one bound."""
+        if self._driver is driver:
+            self._driver = None
+
+    def drive(self, dt: Any, driver: object) -> None:
+        """Advance by ``dt`` seconds exactly as :meth:`update` does, for the bound
+        ``driver`` only (``RuntimeError`` for another caller, nothing changed)."""
+        if driver is not self._driver or driver is None:
+            name = type(self).__name__
+            if self._driver is None:
+                raise RuntimeError(f"this {name} is not bound to a driver; bind() it first")
+            raise RuntimeError(f"this {name} is driven by {self._driver!r}, not {driver!r}")
+        self._step(dt)
+
+    def update(self, dt: Any) -> None:
+        """Advance every row by ``dt`` seconds (finite, >= 0); ``finished``, ``looped`` and
+        ``loop_counts`` then report this update. ``RuntimeError`` while a driver is bound
+        (it advances the batch: update that instead)."""
+        if self._driver is not None:
+            raise RuntimeError(
+                f"this {type(self).__name__} is driven by its Tweener ({self._driver!r}); "
+                "update that"
+            )
+        self._step(dt)
+
+    def _step(self, dt: Any) -> None:
+        if self._killed:
+            check_dt(dt)  # (a bad dt is refused all the same)
+            self._clear_reports()
+            return
+        self._advance(dt)
+
+    def kill(self) -> None:
+        """Stop for good: later updates do nothing; values stay readable; no rows may be
+        added. Idempotent."""
+        self._killed = True
+
+    def _refuse_if_killed(self, call: str) -> None:
+        if self._killed:
+            raise RuntimeError(f"{call}() on a killed {type(self).__name__}: it takes no rows")
+
+    # -- ids --------------------------------------------------------------------------------
+    def index_of(self, ids: Any) -> Any:
+        """The row of each id (into ``values`` / ``positions`` …): an int for a scalar id,
+        a flat int64 array for an array; ``ValueError`` for an id that is not a live row.
+        """
+        self._sync()
+        if np.ndim(ids) == 0:
+            return int(self._rows_of(ids)[0])
+        return self._rows_of(ids)
+
+    def __contains__(self, row_id: object) -> bool:
+        if isinstance(row_id, bool) or not isinstance(row_id, (int, np.integer)):
+            return False
+        if not _INT64[0] <= int(row_id) < _INT64[1]:
+            return False
+        self._sync()
+        return int(self._find(np.array([row_id], dtype=np.int64))[0]) >= 0
+
+    def _rows_of(self, ids: Any, *, distinct: bool = False) -> IntArray:
+        """Rows of ``ids`` (stored rows only: the caller syncs), or ``ValueError`` naming the
+        first id that is not live; ``distinct``: refuse an id given twice (``remove``)."""
+        scalar = np.ndim(ids) == 0
+        name = "id" if scalar else "ids"
+        arr = check.id_array(name, [ids] if scalar else ids)
+        pos = self._find(arr)
+        bad = pos < 0
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            where = name if scalar else f"{name}[{i}]"
+            raise ValueError(
+                f"{where} = {int(arr[i])} is not a row of this batch (never added, or removed)"
+            )
+        if distinct:
+            check.distinct(name, arr)
+        return pos
