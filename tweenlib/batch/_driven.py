@@ -12,6 +12,17 @@ leaves it as it was. While bound, ``update`` raises ``RuntimeError`` (two clocks
 advance one batch twice a frame) and ``drive`` is refused to anyone but the driver;
 ``unbind(driver)`` ends the binding (a no-op for another driver or an unbound batch).
 
+>>> from tweenlib.batch import TweenBatch
+>>> batch, tweener = TweenBatch(), object()  # (any object can stand in for the driver)
+>>> row = batch.add(0.0, 10.0, 1.0)
+>>> batch.bind(tweener)
+>>> batch.drive(0.5, tweener)
+>>> batch.value_of(row), batch.driver is tweener
+((5.0,), True)
+>>> batch.update(0.5)  # doctest: +ELLIPSIS
+Traceback (most recent call last):
+RuntimeError: this TweenBatch is driven by its Tweener (<object object at ...>); update that
+
 ``kill()`` stops a batch for good: from then on ``update`` and ``drive`` check ``dt``, report
 nothing (``finished``, ``looped`` and ``loop_counts`` empty) and return; the values,
 positions and ids stay readable, rows may still be removed, and adding rows raises
@@ -195,6 +206,12 @@ class DrivenBatch:
     def index_of(self, ids: Any) -> Any:
         """The row of each id (into ``values`` / ``positions`` …): an int for a scalar id,
         a flat int64 array for an array; ``ValueError`` for an id that is not a live row.
+
+        >>> from tweenlib.batch import TweenBatch
+        >>> batch = TweenBatch()
+        >>> ids = batch.add_many([0.0, 1.0], [1.0, 2.0], 1.0)
+        >>> batch.index_of(int(ids[1])), batch.index_of(ids).tolist()
+        (1, [0, 1])
         """
         self._sync()
         if np.ndim(ids) == 0:

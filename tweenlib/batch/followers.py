@@ -86,6 +86,8 @@ class FollowerBatch(DrivenBatch):
     ``"table"`` (module docstring); ``tol``: the table's position error bound relative to
     each path's length. ``positions`` is ``(N, dim)``, ``angles`` ``(N,)`` (2-D paths),
     both in row order (the order of ``ids``: rows keep their order when others are removed).
+    Stand-alone, call :meth:`update` each frame; added to a ``Tweener``, it is driven instead
+    (:class:`~tweenlib.batch.Driven`; ids and driving as :mod:`tweenlib.batch._driven`).
 
     >>> from tweenlib.curves import LinearBezier
     >>> batch = FollowerBatch(LinearBezier((0, 0), (8, 0)))

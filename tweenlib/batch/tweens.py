@@ -139,6 +139,11 @@ class TweenBatch(DrivenBatch):
     the next update or read (a few µs each, not a row shuffle each); :meth:`add_many` and
     array removals work on many rows in one go.
 
+    Stand-alone, call :meth:`update` each frame; added to a ``Tweener``, it is driven
+    instead (:class:`~tweenlib.batch.Driven`: ``bind``, ``drive``, ``unbind``, ``kill``;
+    ids and the driving rules are :mod:`tweenlib.batch._driven`'s, shared with
+    :class:`~tweenlib.batch.FollowerBatch`).
+
     >>> batch = TweenBatch(width=2)
     >>> a = batch.add((0.0, 0.0), (100.0, 50.0), 2.0)
     >>> b = batch.add((0.0, 0.0), (10.0, 10.0), 1.0, "in_quad", delay=0.5)
