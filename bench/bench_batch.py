@@ -14,7 +14,7 @@ and yoyo, so every row moves every frame and loops now and then):
   general path), scaled per tween; 10,000 standalone ``Tween.update(dt)`` on tuples; and the
   minimal pytweening loop over records a user would write, per 2-D value;
 - churn: 100 rows removed and 100 added between frames of the 100,000 (row moves only);
-- driven: the Penner batch bound to a stand-in driver whose loop calls ``drive(dt, driver)``
+- driven: the Penner batch added to a ``Tweener`` (``tweener.add(batch)``), which drives it
   (the public :class:`~tweenlib.batch.Driven` protocol a ``Tweener`` uses) against the same
   batch's bare ``update(dt)``: the cost of being driven.
 """
@@ -68,19 +68,12 @@ def _batch(eases: list[str], n: int = N, seed: int = 0) -> TweenBatch:
     return batch
 
 
-class StandInDriver:
-    """A stand-in for a ``Tweener`` that drives batches: it binds them and calls
-    ``drive(dt, self)`` on each in its update (the public protocol only)."""
-
-    def __init__(self, *batches: Driven) -> None:
-        self._batches: list[Driven] = []
-        for b in batches:
-            b.bind(self)
-            self._batches.append(b)
-
-    def update(self, dt: float) -> None:
-        for b in self._batches:
-            b.drive(dt, self)
+def in_tweener(*batches: Driven) -> Tweener:
+    """A ``Tweener`` driving ``batches`` (its ``update(dt)`` drives each with the step)."""
+    tweener = Tweener()
+    for batch in batches:
+        tweener.add(batch)
+    return tweener
 
 
 class Sprite:
@@ -217,7 +210,7 @@ def run() -> str:
     """The tables as Markdown (ns per row or per tween, ratios ours / theirs)."""
     linear, penner, css = _batch(["linear"]), _batch(PENNER), _batch(CSS)
     churned, singles = _batch(PENNER, seed=5), _batch(PENNER, seed=7)
-    driver = StandInDriver(_batch(PENNER))  # the same rows as ``penner``
+    driver = in_tweener(_batch(PENNER))  # the same rows as ``penner``
     one, two, tweens, recs = _object_peers()
     times = _rounds(
         lambda: linear.update(DT), lambda: penner.update(DT), lambda: css.update(DT),
@@ -235,7 +228,7 @@ def run() -> str:
          ratio(obj[1], per[1])],
         ["TweenBatch.update, 8 Penner + 2 cubic-bezier", ns(per[2]), ratio(per[2], per[3]),
          ratio(obj[1], per[2])],
-        ["the same, driven: drive(dt, driver) from a stand-in driver loop", ns(t_driven / N),
+        ["the same, inside a Tweener: tweener.update(dt)", ns(t_driven / N),
          ratio(t_driven / N, per[3]), ratio(obj[1], t_driven / N)],
         ["numpy floor: a + (b − a)·t, 2 columns", ns(per[3]), "1", ratio(obj[1], per[3])],
     ]  # fmt: skip
@@ -263,8 +256,8 @@ def run() -> str:
         f"{us(t_churn)} µs a frame with one `remove(ids)` and one `add_many`, {us(t_single)} µs "
         f"with ~100 `remove(id)` and 100 `add(...)` calls, against {us(t_plain)} µs for the "
         "update alone.\n\n"
-        f"Driven: the Penner batch bound to a stand-in driver and advanced by its "
-        f"`drive(dt, driver)` takes {us(t_driven)} µs a frame against {us(t_pen)} µs for its "
+        f"Inside a Tweener: the Penner batch added to a `Tweener` and advanced by its "
+        f"`update(dt)` takes {us(t_driven)} µs a frame against {us(t_pen)} µs for its "
         f"bare `update(dt)` ({t_driven / t_pen:.3g}×).\n\n"
         f"Goals (8 Penner easings row): ≤ 15 ns per row — {ns(per[1])} ns, "
         f"{met[per[1] <= 15e-9]}; ≥ 25× cheaper per tween than the object Tweener — "

@@ -14,8 +14,8 @@ inversion (``path.point_at_distance`` on the same distances). Side by side, in t
   path (64 chords a segment): what a user writes by hand, with its own position error;
 - 10,000 ``PathFollower`` objects updated in a Python loop;
 - numpy's streaming floor: one ``d += v·dt`` over the 10,000 rows (two ufunc calls);
-- the table batch driven: bound to a stand-in driver whose loop calls ``drive(dt, driver)``
-  (the :class:`~tweenlib.batch.Driven` protocol a ``Tweener`` uses), against bare ``update``.
+- the table batch inside a ``Tweener`` (``tweener.add(batch)``; its ``update(dt)`` drives it)
+  (the :class:`~tweenlib.typing.Driven` protocol), against bare ``update``.
 
 **Swarm goal.** ``examples.swarm`` headless with 10,000 sprites (FollowerBatch + TweenBatch,
 drawn with ``draw_batch``): ≥ 60 frames a second, with the share of update vs draw. Frames
@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from bench._harness import per_call, ratio, table, us
-from bench.bench_batch import StandInDriver
+from bench.bench_batch import in_tweener
 from tweenlib.batch.followers import FollowerBatch
 from tweenlib.curves import CatmullRom
 from tweenlib.follow import PathFollower
@@ -128,7 +128,7 @@ def _follow_section() -> str:
     table_ang = _batch(path, rows, "table", lateral=False)
     table_lat = _batch(path, rows, "table", lateral=True)
     exact = _batch(path, rows, "exact", lateral=False)
-    driver = StandInDriver(_batch(path, rows, "table", lateral=False))
+    driver = in_tweener(_batch(path, rows, "table", lateral=False))
     hand = HandNumpy(path, rows)
     objects = [
         PathFollower(path, speed=float(v), start=float(s), mode=str(m))
@@ -174,7 +174,7 @@ def _follow_section() -> str:
     ours = t["table"]
     labels = [
         ("**FollowerBatch, table** (positions)", "table", f"{err:.1e}"),
-        ("FollowerBatch, table, driven: drive(dt, driver) by a stand-in driver", "driven", "same"),
+        ("FollowerBatch, table, inside a Tweener: tweener.update(dt)", "driven", "same"),
         ("FollowerBatch, table + angles", "table+angles", "same"),
         ("FollowerBatch, table + lateral offsets + angles", "table+lateral+angles", "same"),
         ("FollowerBatch, exact inversion", "exact", "~1e-14"),

@@ -67,42 +67,18 @@ module's.
 
 from __future__ import annotations
 
-from typing import Any, Protocol, runtime_checkable
+from typing import Any
 
 import numpy as np
 
 from tweenlib.batch import _inputs as check
 from tweenlib.batch._rows import IntArray
 from tweenlib.tween.animation import check_dt
+from tweenlib.typing import Driven
 
 __all__ = ["Driven", "DrivenBatch"]
 
 _INT64 = (-(2**63), 2**63)
-
-
-@runtime_checkable
-class Driven(Protocol):
-    """Something a driver (a ``Tweener``) advances: the driving protocol of the batches."""
-
-    @property
-    def driver(self) -> object | None:
-        """The driver bound to it, or None."""
-
-    def bind(self, driver: object) -> None:
-        """Be driven by ``driver``; ``ValueError`` if bound already (nothing changes)."""
-
-    def unbind(self, driver: object) -> None:
-        """Stop being driven by ``driver`` (a no-op for another driver)."""
-
-    def drive(self, dt: float, driver: object) -> None:
-        """Advance by ``dt`` for its bound ``driver`` (``RuntimeError`` for anyone else)."""
-
-    def kill(self) -> None:
-        """Stop for good."""
-
-    @property
-    def killed(self) -> bool:
-        """Whether :meth:`kill` was called."""
 
 
 class DrivenBatch:

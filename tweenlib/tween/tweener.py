@@ -318,6 +318,9 @@ class Tweener:
         self._slow = keep
         self._rows.settle()
         if any(batch.killed for batch in self._batches):
+            for batch in self._batches:
+                if batch.killed:
+                    batch.unbind(self)  # (a killed batch takes no more steps: let it go)
             self._batches = [batch for batch in self._batches if not batch.killed]
         if self._listed_peak >= COMPACT_MIN and len(self._listed) * 4 < self._listed_peak:
             self._listed = dict(self._listed)  # dicts keep their size after deletions
