@@ -143,6 +143,12 @@ class Components:
     def from_columns(self, row: Sequence[float]) -> Any:
         return self._build([float(c) for c in row])
 
+    @property
+    def build(self) -> Callable[[list[float]], Any]:
+        """The value's builder from a list of column floats (the same for every
+        ``Components`` of one type: a batch builds many values with one ``map``)."""
+        return self._build
+
 
 class _Number:
     """A number: one column, ``(1 - t)·a + t·b`` as a float (what ``lerp_number`` gives)."""

@@ -94,7 +94,7 @@ def prepare_vector(a: Any, b: Any) -> Prepared:
     """
     lerp_vector(a, b, 0.5)  # its checks and messages
     cls = type(a)
-    return Components(a, b, tuple(a), tuple(b), lambda row: cls(*row))
+    return Components(a, b, tuple(a), tuple(b), cls)  # (a Vector2 takes a list of floats)
 
 
 def prepare_pg_color(a: Any, b: Any) -> Prepared:

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import collections
 import functools
-import math
 import weakref
 from collections.abc import Callable
 from typing import Any
@@ -34,7 +33,7 @@ import numpy as np
 
 from tweenlib.easing import get, names
 
-__all__ = ["BATCH_MIN", "LeanRows"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "consume", "deref"]
 
 #: Rows from which the batch path is used.
 BATCH_MIN = 256
@@ -46,25 +45,25 @@ Broken = list[tuple[Any, Exception]]
 
 
 #: Calls a weak reference (the groups of weakly held targets; see ``_Group``).
-_deref = weakref.ref.__call__
+deref = weakref.ref.__call__
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
-_consume: Callable[[Any], Any] = functools.partial(collections.deque, maxlen=0)
+consume: Callable[[Any], Any] = functools.partial(collections.deque, maxlen=0)
 
 
-def _builtin_eases() -> set[int]:
+def builtin_eases() -> set[int]:
     return {id(get(n)) for n in names()}
 
 
-_BUILTIN: set[int] | None = None
+BUILTIN_IDS: set[int] | None = None
 
 
-def _batchable(ease: Callable[[float], float]) -> bool:
+def batchable(ease: Callable[[float], float]) -> bool:
     """Built-in easings take arrays (their batch path); user callables may not."""
-    global _BUILTIN
-    if _BUILTIN is None:
-        _BUILTIN = _builtin_eases()
-    return id(ease) in _BUILTIN
+    global BUILTIN_IDS
+    if BUILTIN_IDS is None:
+        BUILTIN_IDS = builtin_eases()
+    return id(ease) in BUILTIN_IDS
 
 
 class _Group:
@@ -101,8 +100,8 @@ class _Group:
         vals = ((1.0 - e) * self.a + e * self.b).tolist()
         if self.nlive == len(vals) and not self.check:
             try:  # the common case as one C-level loop: deref, setattr
-                objs = self.objs if self.objs is not None else map(_deref, self.refs)
-                _consume(map(setattr, objs, self.names, vals))
+                objs = self.objs if self.objs is not None else map(deref, self.refs)
+                consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:
                 pass  # a target is gone (None has no attribute) or a write raised: row by row
@@ -142,8 +141,8 @@ class _Group:
 class LeanRows:
     """All lean rows of one Tweener: a scalar tail and, from BATCH_MIN rows, batch groups."""
 
-    def __init__(self, batch_min: int | None = BATCH_MIN) -> None:
-        self.batch_min = batch_min if batch_min is not None else math.inf  # rows to batch
+    def __init__(self, batch_min: float = BATCH_MIN) -> None:
+        self.batch_min = batch_min  # rows from which to batch (inf: never)
         self._tail: list[Row] = []  # scalar path
         self._groups: list[_Group] = []  # batch path
         self._left = False  # some tween left the lean path outside run()
@@ -216,7 +215,7 @@ class LeanRows:
             by_ease: dict[tuple[int, bool, bool], list[Row]] = {}
             scalar: list[Row] = []
             for r in rows:
-                if _batchable(r[7]):
+                if batchable(r[7]):
                     strong = type(r[1]) is not weakref.ref
                     by_ease.setdefault((id(r[7]), bool(r[8]), strong), []).append(r)
                 else:

@@ -26,13 +26,13 @@ that path (``_leave_fast``) before any control or change, so both give the same 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import Any
 
 from tweenlib._validate import choice, is_finite_value, non_negative
 from tweenlib.interpolate import Prepared
 from tweenlib.tween._deps import resolve_ease
+from tweenlib.tween._typed_rows import TypedRow
 from tweenlib.tween.animation import LOOP_DUST, Animation, Sink
 from tweenlib.tween.props import (
     add_offset,
@@ -54,6 +54,18 @@ MODES = ("to", "from", "from_to")
 
 def _real(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _writes_as_is(prop: _Prop) -> bool:
+    """Whether ``prop.set`` is a bare ``setattr``: a plain attribute whose writer (if any)
+    hands back the very values the tween blends (``keep_type(Vector2)`` given a Vector2)."""
+    if prop.name is None:
+        return False
+    if prop.writer is None:
+        return True
+    assert prop.prep is not None
+    probe = prop.prep.at(0.5)
+    return prop.writer(probe) is probe
 
 
 def _check_kind(path: str, current: Any, given: Any) -> None:
@@ -340,15 +352,18 @@ class PropTween(Animation):
         return super()._sync(sink)
 
     # ------------------------------------------------------------------ fast path
-    def _fast_rows(self) -> list[tuple[Any, ...]] | None:
-        """The Tweener's per-frame rows (one per property) if this tween can take the lean
-        path, else None.
+    def _fast_rows(self) -> tuple[bool, list[Any]] | None:
+        """The Tweener's per-frame rows (one per property) if this tween can take a lean
+        path, as ``(typed, rows)``; else None.
 
-        The lean path covers plain float attributes (``x``, not ``rect.x``) of a running,
-        non-repeating tween at normal speed without ``on_update``: ``u = now − t_act``;
-        while ``u < duration`` each row writes ``(1 − e)·a + e·b`` with
-        ``e = ease(u / duration)``, the same arithmetic as ``interpolate`` on floats;
-        everything else (the end, a gone target) goes back to the tween.
+        A running, non-repeating tween at normal speed without ``on_update`` qualifies.
+        Plain float attributes (``x``, not ``rect.x``) take the float rows: while
+        ``u = now − t_act < duration`` each writes ``(1 − e)·a + e·b`` with
+        ``e = ease(u / duration)``, the same arithmetic as ``interpolate`` on floats.
+        Any other properties whose prepared ends have columns (vectors, tuples, colours,
+        dotted paths, writers) take the typed rows (``_typed_rows``): ``prep.at(e)`` and
+        the property's own write. Everything else (the end, a gone target) goes back to
+        the tween.
         """
         if (
             not self._lean_ok
@@ -362,18 +377,23 @@ class PropTween(Animation):
         ):
             return None
         t_act = self._t0 - self._base + self._delay  # driver time at which the loop began
-        rows = []
-        for prop in self._props:
-            f = prop.floats
-            if prop.name is None or prop.writer is not None or f is None:
-                return None  # a dotted path, a writer or not numbers: the general path
-            if not (math.isfinite(f[0]) and math.isfinite(f[1])):
-                return None
-            rows.append(
-                (self, self._ref, prop.name, t_act, self._cycle, f[0], f[1], self._ease,
+        if all(p.name is not None and p.writer is None and p.floats for p in self._props):
+            return False, [
+                (self, self._ref, p.name, t_act, self._cycle, *p.floats, self._ease,
                  self._alive)
+                for p in self._props
+                if p.floats is not None
+            ]  # fmt: skip
+        typed = []
+        for prop in self._props:
+            if prop.prep is None or prop.prep.width is None:
+                return None  # no column form: the general path
+            name = prop.name if _writes_as_is(prop) else None
+            typed.append(
+                TypedRow(self, self._ref, name, prop.set, t_act, self._cycle, prop.prep,
+                         self._ease, self._alive)
             )  # fmt: skip
-        return rows
+        return True, typed
 
     def _now_time(self) -> float:
         if not self._fast:

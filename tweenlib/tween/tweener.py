@@ -34,12 +34,13 @@ from __future__ import annotations
 import bisect
 import math
 from collections.abc import Callable, Iterator
-from typing import Any, TypeVar, overload
+from typing import Any, Literal, TypeVar, overload
 
 from tweenlib._validate import non_negative, positive, suggest
 from tweenlib.tween._clock import Clock, Event, fire, raise_all
 from tweenlib.tween._lean import BATCH_MIN, LeanRows
 from tweenlib.tween._targets import COMPACT_MIN, TargetIndex
+from tweenlib.tween._typed_rows import TYPED_BATCH_MIN, TypedRows
 from tweenlib.tween.animation import Animation, check_callback, check_dt
 from tweenlib.tween.attr import PropTween
 from tweenlib.tween.following import FollowMotion, _is_attr_goal
@@ -102,23 +103,31 @@ class Tweener:
         *,
         max_dt: Any = None,
         time_scale: Any = 1.0,
-        vectorize_from: int | None = BATCH_MIN,
+        vectorize_from: int | Literal["auto"] | None = "auto",
     ) -> None:
         """``max_dt`` clamps each ``dt``; ``time_scale`` multiplies it. ``vectorize_from``:
-        the number of lean float rows from which they are computed whole-array with numpy
-        rather than in a Python loop (None: never); the default is where numpy wins here."""
+        the number of lean rows of one kind from which they are computed whole-array with
+        numpy rather than in a Python loop (None: never); ``"auto"`` takes where numpy wins
+        on this kind of machine, per kind (256 float rows, 32 rows of other types)."""
         self._max_dt = None if max_dt is None else positive("max_dt", max_dt)
         self._scale = non_negative("time_scale", time_scale)
-        if vectorize_from is not None and (
-            isinstance(vectorize_from, bool) or not isinstance(vectorize_from, int)
+        if (
+            vectorize_from is not None
+            and vectorize_from != "auto"
+            and (isinstance(vectorize_from, bool) or not isinstance(vectorize_from, int))
         ):
-            raise TypeError(f"vectorize_from must be an int or None, got {vectorize_from!r}")
-        if vectorize_from is not None and vectorize_from < 1:
+            raise TypeError(
+                f"vectorize_from must be an int, 'auto' or None, got {vectorize_from!r}"
+            )
+        if isinstance(vectorize_from, int) and vectorize_from < 1:
             raise ValueError(f"vectorize_from must be >= 1 or None, got {vectorize_from!r}")
         self._clock = Clock()
         self._paused = False
         self._slow: list[Any] = []  # listed animations/follows off the lean path, in order
-        self._rows = LeanRows(vectorize_from)  # the lean path (module docstring, _lean)
+        given = math.inf if vectorize_from is None else vectorize_from
+        floats, typed = (BATCH_MIN, TYPED_BATCH_MIN) if given == "auto" else (given, given)
+        self._rows = LeanRows(float(floats))  # float rows (see _lean)
+        self._typed = TypedRows(float(typed))  # rows of other types (see _typed_rows)
         self._listed: dict[int, Any] = {}
         self._listed_peak = 0  # (see _tidy: the table is copied down after mass removal)
         self._pending: list[Any] = []  # added during an update: listed after it
@@ -147,8 +156,8 @@ class Tweener:
         """
         return {
             "animations": len(self._listed),
-            "lean_rows": len(self._rows),
-            "lean_groups": self._rows.groups,
+            "lean_rows": len(self._rows) + len(self._typed),
+            "lean_groups": self._rows.groups + self._typed.groups,
             "targets": len(self._targets),
             "pending": len(self._pending),
             "batches": len(self._batches),
@@ -236,6 +245,8 @@ class Tweener:
         try:
             broken: list[tuple[PropTween, Exception]] = []
             fell = self._rows.run(now, broken)
+            if self._typed:
+                fell += self._typed.run(now, broken)
             for tw in fell:
                 tw._fast = False
             for tw, exc in broken:
@@ -300,11 +311,13 @@ class Tweener:
             if anim._killed or anim._finished:
                 self._forget(anim)
                 continue
-            rows = anim._fast_rows() if type(anim) is PropTween and anim._lean_ok else None
-            if rows is not None:
+            fast = anim._fast_rows() if type(anim) is PropTween and anim._lean_ok else None
+            if fast is not None:
+                typed, rows = fast
                 anim._fast = True
+                lean = self._typed if typed else self._rows
                 for row in rows:
-                    self._rows.add(row)
+                    lean.add(row)
             else:
                 keep.append(anim)
         if self._pending:
@@ -317,6 +330,7 @@ class Tweener:
             self._unsorted = True
         self._slow = keep
         self._rows.settle()
+        self._typed.settle()
         if any(batch.killed for batch in self._batches):
             for batch in self._batches:
                 if batch.killed:
@@ -392,6 +406,7 @@ class Tweener:
     def _left_fast(self, tw: PropTween) -> None:
         """A tween left the lean path (a control or a change): back to the general path."""
         self._rows.left()
+        self._typed.left()
         (self._pending if self._updating else self._slow).append(tw)
         self._unsorted = True
 

@@ -1,0 +1,154 @@
+"""Every value type on the Tweener's lean path: vectors, tuples, rects, colours (any space),
+hex strings and slotted targets write exactly what the general path writes."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from tweenlib.tween import Tweener
+
+pygame = pytest.importorskip("pygame")
+
+EASES = ["linear", "in_out_cubic", "out_back", "out_bounce", "in_out_sine"]
+
+
+class Thing:
+    def __init__(self) -> None:
+        self.x = 1.0
+        self.pos = pygame.Vector2(3.0, -4.0)
+        self.size = (10.0, 20.0, 30.0)
+        self.rect = pygame.Rect(5, 6, 10, 10)
+        self.color = pygame.Color(200, 30, 90)
+        self.tint = (10, 200, 30)
+        self.hex = "#102030"
+
+
+class Slotted:
+    __slots__ = ("pos", "x")
+
+    def __init__(self) -> None:
+        self.x = 1.0
+        self.pos = (0.0, 0.0)
+
+
+def _props(kind: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(props, options) of one tween of ``kind``."""
+    return {
+        "vector2": ({"pos": (100.0, 50.0)}, {}),
+        "tuple": ({"size": (1.0, 2.0, 3.5)}, {}),
+        "rect.center": ({"rect.center": (90.0, 41.0)}, {}),
+        "rect.x": ({"rect.x": 77.0}, {}),
+        "Color": ({"color": (20, 240, 10)}, {}),
+        "tint oklab": ({"tint": (250, 10, 200)}, {"space": "oklab"}),
+        "tint oklch": ({"tint": (0, 10, 250)}, {"space": "oklch"}),
+        "hex": ({"hex": "#ff8000"}, {}),
+        "mixed": ({"x": 5.0, "pos": (1.0, 1.0), "color": (0, 0, 255)}, {}),
+        "slotted": ({"x": -3.0, "pos": (8.0, 9.0)}, {}),
+    }[kind]
+
+
+KINDS = ["vector2", "tuple", "rect.center", "rect.x", "Color", "tint oklab", "tint oklch",
+         "hex", "mixed", "slotted"]  # fmt: skip
+
+
+def _state(obj: Any, props: dict[str, Any]) -> list[Any]:
+    out = []
+    for path in props:
+        value: Any = obj
+        for part in path.split("."):
+            value = getattr(value, part)
+        out.append(tuple(value) if not isinstance(value, (str, float, int)) else value)
+    return out
+
+
+def _close(a: Any, b: Any) -> bool:
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(_close(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, float):
+        return math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12)
+    return bool(a == b)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.sampled_from(KINDS), st.sampled_from(EASES), st.floats(0.05, 2.0),
+                  st.sampled_from([0.0, 0.0, 0.3])),
+        min_size=1, max_size=12,
+    ),
+    st.lists(
+        st.one_of(
+            st.tuples(st.just("update"), st.floats(0.0, 0.4)),
+            st.tuples(st.sampled_from(["pause", "resume", "reverse", "kill"]), st.integers(0, 11)),
+            st.tuples(st.just("scale"), st.floats(0.25, 3.0)),
+            st.tuples(st.just("seek"), st.floats(0.0, 1.0)),
+        ),
+        max_size=25,
+    ),
+    st.sampled_from([1, 4, "auto", None]),
+)  # fmt: skip
+def test_lean_typed_rows_write_what_the_general_path_writes(
+    specs: list[tuple[str, str, float, float]], ops: list[Any], vectorize: Any
+) -> None:
+    """Twins: one of each pair on the lean path, the other held on the general path by an
+    on_update callback; any mix of updates and controls gives the same values (1e-12;
+    colours and rects exactly)."""
+    tweener = Tweener(vectorize_from=vectorize)
+    pairs = []
+    for kind, ease, duration, delay in specs:
+        props, options = _props(kind)
+        fast, slow = (Slotted(), Slotted()) if kind == "slotted" else (Thing(), Thing())
+        a = tweener.to(fast, props, duration, ease=ease, delay=delay, **options)
+        b = tweener.to(slow, props, duration, ease=ease, delay=delay, on_update=lambda: None,
+                       **options)  # fmt: skip
+        pairs.append((fast, slow, a, b, props))
+    for op, arg in ops:
+        if op == "update":
+            tweener.update(arg)
+        elif op == "scale":
+            for _, _, a, b, _ in pairs:
+                a.time_scale = b.time_scale = arg
+        elif op == "seek":
+            for _, _, a, b, _ in pairs:
+                if not (a.killed or b.killed):
+                    a.seek(arg * a.total_duration)
+                    b.seek(arg * b.total_duration)
+        else:
+            _, _, a, b, _ = pairs[arg % len(pairs)]
+            if not (a.killed or b.killed):
+                getattr(a, op)()
+                getattr(b, op)()
+        for fast, slow, _, _, props in pairs:
+            got, want = _state(fast, props), _state(slow, props)
+            assert _close(got, want), (props, got, want)
+    tweener.update(10.0)
+    for fast, slow, _, _, props in pairs:
+        assert _state(fast, props) == _state(slow, props)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_type_runs_on_the_lean_path(kind: str) -> None:
+    """A plain running tween of every type leaves the general path after its first frame."""
+    props, options = _props(kind)
+    tweener = Tweener(vectorize_from=2)
+    things = [Slotted() if kind == "slotted" else Thing() for _ in range(3)]
+    for thing in things:
+        tweener.to(thing, props, 1.0, **options)
+    tweener.update(0.1)
+    tweener.update(0.1)
+    assert tweener.stats()["lean_rows"] == 3 * len(props)
+    assert tweener.stats()["lean_groups"] >= 1
+
+
+def test_hex_strings_tween_and_stay_hex_strings() -> None:
+    thing, tweener = Thing(), Tweener()
+    tweener.to(thing, {"hex": "#ff8000"}, 1.0, space="rgb")
+    tweener.update(0.5)
+    assert isinstance(thing.hex, str) and thing.hex.startswith("#") and len(thing.hex) == 7
+    tweener.update(0.5)
+    assert thing.hex == "#ff8000"
