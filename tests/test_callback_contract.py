@@ -244,3 +244,18 @@ def test_a_reversed_yoyo_composite_fires_its_steps_on_the_forward_passes_only() 
     seq.update(3.0)  # loops 2, 1, 0 backwards: loop 1 is mirrored, so it runs forwards
     assert log == ["start", "mid", "end"] * 3
     assert math.isclose(seq.elapsed, 0.0)
+
+
+def test_backwards_to_within_dust_of_the_end_takes_back_what_lies_at_the_end() -> None:
+    """A delayed zero-length step at a sequence's very end, sought back to one ulp before
+    it: taken back, and seeking there again fires nothing (the last loop has no next loop
+    for its end dust to start)."""
+    log: Log = []
+    seq = Sequence(
+        Call(lambda: log.append(("call", "c"))),
+        Tween(0.0, 1.0, 0.0, delay=0.25, on_start=lambda: log.append(("start", "s"))),
+    )
+    seq.seek(0.25, fire_callbacks=True)
+    seq.seek(0.24999999999999997, fire_callbacks=True)
+    assert seek_log(seq, log, 0.24999999999999997) == []
+    assert seek_log(seq, log, 0.25) == [("start", "s")]
