@@ -181,13 +181,40 @@ class LeanRows:
         return fell
 
     def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> None:
+        try:
+            keep = self._tail_loop(now, fell)
+        except Exception:  # an ease or a write raised: again row by row, isolating it
+            del fell[:]
+            keep = self._tail_loop_careful(now, fell, broken)
+        if not keep:
+            gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
+            self._tail = [r for r in self._tail if id(r[0]) not in gone]
+
+    def _tail_loop(self, now: float, fell: list[Any]) -> bool:
+        """The scalar path; False if a row fell. (No try inside: the loop is the hot path.)"""
         keep = True
         for tw, ref, name, t_act, dur, a, b, ease, check_alive in self._tail:
             u = now - t_act
             if u < dur:
                 obj = ref()
                 if obj is not None and (not check_alive or obj.alive()):
-                    try:  # (free on 3.11+ when nothing raises)
+                    e = ease(u / dur)
+                    setattr(obj, name, (1.0 - e) * a + e * b)
+                    continue
+            fell.append(tw)
+            keep = False
+        return keep
+
+    def _tail_loop_careful(self, now: float, fell: list[Any], broken: Broken) -> bool:
+        """:meth:`_tail_loop` with each row's ease and write isolated (rows written before
+        the error are written again: the same values)."""
+        keep = True
+        for tw, ref, name, t_act, dur, a, b, ease, check_alive in self._tail:
+            u = now - t_act
+            if u < dur:
+                obj = ref()
+                if obj is not None and (not check_alive or obj.alive()):
+                    try:
                         e = ease(u / dur)
                         setattr(obj, name, (1.0 - e) * a + e * b)
                     except Exception as exc:
@@ -196,9 +223,7 @@ class LeanRows:
                     continue
             fell.append(tw)
             keep = False
-        if not keep:
-            gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
-            self._tail = [r for r in self._tail if id(r[0]) not in gone]
+        return keep
 
     def settle(self) -> None:
         """Between frames: rebuild the batch when the tail or the dead rows grew large."""

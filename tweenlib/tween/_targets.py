@@ -26,18 +26,32 @@ __all__ = ["TargetIndex"]
 COMPACT_MIN = 1024
 
 
-class _Entry:
-    """One target: how to reach it and the nodes that drive it."""
+class _Entry(weakref.ref):  # type: ignore[type-arg]
+    """One weakly referable target: the weak reference itself (its callback queues the
+    entry when the target is collected), its key and the nodes that drive it. One object
+    a target, so the index adds as little as it can to what a frame touches."""
 
-    __slots__ = ("nodes", "ref")
+    __slots__ = ("key", "nodes")
 
-    def __init__(self, ref: Callable[[], Any]) -> None:
-        self.ref = ref
+    def __new__(cls, target: Any, callback: Callable[[Any], Any], key: int) -> _Entry:
+        return super().__new__(cls, target, callback)
+
+    def __init__(self, target: Any, callback: Callable[[Any], Any], key: int) -> None:
+        self.key = key  # (weakref.ref.__new__ has made the reference)
         self.nodes: list[Any] = []
 
 
-def _strong(target: Any) -> Callable[[], Any]:
-    return lambda: target
+class _StrongEntry:
+    """A target that cannot be weakly referenced (its animations hold it strongly anyway)."""
+
+    __slots__ = ("key", "nodes", "target")
+
+    def __init__(self, target: Any, key: int) -> None:
+        self.target, self.key = target, key
+        self.nodes: list[Any] = []
+
+    def __call__(self) -> Any:
+        return self.target
 
 
 class TargetIndex:
@@ -45,9 +59,10 @@ class TargetIndex:
     target has been collected)."""
 
     def __init__(self) -> None:
-        self._entries: dict[int, _Entry] = {}
-        self._dead: list[tuple[int, Callable[[], Any]]] = []  # queued by weakref callbacks
-        self._orphans: list[_Entry] = []  # dead entries whose address a new target took
+        self._entries: dict[int, _Entry | _StrongEntry] = {}
+        self._dead: list[_Entry] = []  # queued by the weak references' callback
+        self._orphans: list[_Entry | _StrongEntry] = []  # dead ones whose address was reused
+        self._on_death = self._dead.append  # (holds the list, not the index)
         self._peak = 0
 
     def __len__(self) -> int:
@@ -63,22 +78,21 @@ class TargetIndex:
         """Index ``node`` under ``target`` (alive)."""
         key = id(target)
         entry = self._entries.get(key)
-        if entry is not None and entry.ref() is not target:  # a dead target's address
+        if entry is not None and entry() is not target:  # a dead target's address
             self._orphans.append(entry)
             entry = None
         if entry is None:
-            entry = _Entry(self._watch(key, target))
+            entry = self._watch(key, target)
             self._entries[key] = entry
             if len(self._entries) > self._peak:
                 self._peak = len(self._entries)
         entry.nodes.append(node)
 
-    def _watch(self, key: int, target: Any) -> Callable[[], Any]:
-        dead = self._dead  # (the callback must not hold the index itself)
+    def _watch(self, key: int, target: Any) -> _Entry | _StrongEntry:
         try:
-            return weakref.ref(target, lambda ref: dead.append((key, ref)))
+            return _Entry(target, self._on_death, key)
         except TypeError:
-            return _strong(target)
+            return _StrongEntry(target, key)
 
     def remove(self, node: Any) -> None:
         """Forget ``node`` (no-op if it is not indexed, has no target, or if its target
@@ -88,7 +102,7 @@ class TargetIndex:
             return
         key = id(target)
         entry = self._entries.get(key)
-        if entry is None or entry.ref() is not target:
+        if entry is None or entry() is not target:
             return
         if node in entry.nodes:
             entry.nodes.remove(node)
@@ -99,7 +113,7 @@ class TargetIndex:
     def of(self, target: Any) -> list[Any]:
         """The nodes indexed under ``target`` (a copy)."""
         entry = self._entries.get(id(target))
-        if entry is None or entry.ref() is not target:
+        if entry is None or entry() is not target:
             return []
         return list(entry.nodes)
 
@@ -108,11 +122,10 @@ class TargetIndex:
         out: list[Any] = []
         dead = self._dead[:]
         del self._dead[: len(dead)]  # (a collection during this loop may queue more)
-        for key, ref in dead:
-            entry = self._entries.get(key)
-            if entry is not None and entry.ref is ref:
-                del self._entries[key]
-                out.extend(entry.nodes)
+        for gone in dead:
+            if self._entries.get(gone.key) is gone:
+                del self._entries[gone.key]
+                out.extend(gone.nodes)
         for entry in self._orphans:
             out.extend(entry.nodes)
         self._orphans = []
