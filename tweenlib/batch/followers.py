@@ -51,7 +51,14 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib._follow_core import MODES, ZERO_SPEED, check_path, headings, unit_tangents
+from tweenlib._follow_core import (
+    FAR_LEGS,
+    MODES,
+    ZERO_SPEED,
+    check_path,
+    headings,
+    unit_tangents,
+)
 from tweenlib._validate import positive
 from tweenlib.batch import _inputs as check
 from tweenlib.batch._arc_lookup import INVERSIONS, ArcLookup
@@ -141,6 +148,7 @@ class FollowerBatch(DrivenBatch):
         self._looped: IntArray = _EMPTY
         self._loop_counts: IntArray = _EMPTY
         self._tan_ok = self._ang_ok = True  # (no rows yet)
+        self._near = True  # the phases kept are not reduced to a period (see _place)
         self._alloc(check.capacity_of(capacity))
 
     # -- storage ----------------------------------------------------------------------------
@@ -428,9 +436,15 @@ class FollowerBatch(DrivenBatch):
         once = mode == _ONCE
         legs, leg = _legs(mode), c["leg"][rows]
         elapsed = now - c["t0"][rows]
-        with np.errstate(over="ignore"):  # 2·leg = inf: fmod(x, inf) = x, still exact
-            span = np.where(once, elapsed, np.fmod(elapsed, np.where(once, 1.0, legs) * leg))
-        phi = c["phi0"][rows] + c["sign"][rows] * (span / leg)
+        with np.errstate(over="ignore", invalid="ignore"):
+            legs_in = elapsed / leg
+            near = bool((np.abs(legs_in) < FAR_LEGS).all())
+            if near:  # the common case: no remainder needed (as a PathFollower's rule:
+                span_legs = legs_in  # exact below 2**20 legs)
+            else:  # 2·leg = inf: fmod(x, inf) = x, still exact
+                period = np.where(once, 1.0, legs) * leg
+                span_legs = np.where(once, elapsed, np.fmod(elapsed, period)) / leg
+        phi = c["phi0"][rows] + c["sign"][rows] * span_legs
         ended = now >= c["end_t"][rows]  # "once" rows past their end time (never at speed 0)
         phi = np.where(ended, 1.0, np.where(once, np.minimum(phi, 1.0), phi))
         k = np.where(once, 0.0, np.floor(phi))
@@ -440,7 +454,8 @@ class FollowerBatch(DrivenBatch):
         f = np.where(back, 1.0 - f, f)
         d = f * c["length"][rows]
         if since is not None:
-            self._events(rows, phi, once, ended, (now - since) / leg)
+            self._events(rows, phi, once, ended, (now - since) / leg, near and self._near)
+        self._near = near
         c["phi"][rows], c["dist"][rows] = phi, d
         c["head"][rows] = np.where(back, -c["sign"][rows], c["sign"][rows])
         if len(self._paths) == 1:
@@ -511,7 +526,13 @@ class FollowerBatch(DrivenBatch):
         return tx, ty
 
     def _events(
-        self, rows: Rows, phi: FloatArray, once: BoolArray, ended: BoolArray, moved: FloatArray
+        self,
+        rows: Rows,
+        phi: FloatArray,
+        once: BoolArray,
+        ended: BoolArray,
+        moved: FloatArray,
+        plain: bool,
     ) -> None:
         """Ids that finished (reached their end time in "once": a row standing still at
         the end is not done, as a PathFollower at speed 0 never completes) or passed a leg
@@ -520,11 +541,26 @@ class FollowerBatch(DrivenBatch):
         ``phi`` is reduced to a period (see :meth:`_place`), so the legs crossed are counted
         on the unreduced phase ``phi + j·period``, ``j`` the whole periods between it and
         ``old + σ·moved`` (``moved``: the legs this update covers). Counts telescope from
-        update to update, so a leg end is counted once whatever the rounding near it."""
+        update to update, so a leg end is counted once whatever the rounding near it.
+        ``plain``: neither phase was reduced (the common case): the legs crossed are the
+        difference of their floors."""
         c = self._cols
         old = c["phi"][rows]
         fin = ended & ~c["done"][rows]
         c["done"][rows] |= fin
+        if plain:
+            forward = phi > old
+            laps = np.where(
+                once,
+                0.0,
+                np.where(forward, np.floor(phi) - np.floor(old), np.ceil(old) - np.ceil(phi)),
+            )
+            crossed = laps > 0.0
+            ids = c["id"][rows]
+            self._finished, self._looped = ids[fin], ids[crossed]
+            counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE)
+            self._loop_counts = counts.astype(np.int64)
+            return
         legs = np.maximum(_legs(c["mode"][rows]), 1.0)
         with np.errstate(over="ignore", invalid="ignore"):  # huge moves: counted as many
             ahead = old + c["sign"][rows] * moved
@@ -680,7 +716,7 @@ class FollowerBatch(DrivenBatch):
 # -- argument checks (pure; the shared ones are in _inputs) --------------------------------
 def _legs(mode: npt.NDArray[np.int8]) -> FloatArray:
     """Legs a period: 1 in "loop", 2 in "pingpong" (there and back), 0 in "once"."""
-    out: FloatArray = np.choose(mode, _LEGS_OF_MODE)
+    out: FloatArray = _LEGS_OF_MODE.take(mode)  # (take: np.choose costs ~10x more here)
     return out
 
 
