@@ -127,8 +127,11 @@ def test_lean_typed_rows_write_what_the_general_path_writes(
             got, want = _state(fast, props), _state(slow, props)
             assert _close(got, want), (props, got, want)
     tweener.update(10.0)
-    for fast, slow, _, _, props in pairs:
-        assert _state(fast, props) == _state(slow, props)
+    for fast, slow, a, b, props in pairs:
+        if a.done and b.done:  # exact ends on both paths
+            assert _state(fast, props) == _state(slow, props)
+        else:  # (a pair left paused mid-way)
+            assert _close(_state(fast, props), _state(slow, props))
 
 
 @pytest.mark.parametrize("kind", KINDS)
