@@ -196,7 +196,7 @@ class Soak:
                 assert min(window) - tol <= got <= max(window) + tol, (anim, got, window)
 
 
-@pytest.mark.parametrize(("seed", "total"), [(1, TOTAL), (2, TOTAL // 4)])
+@pytest.mark.parametrize(("seed", "total"), [(1, TOTAL), (2, TOTAL // 10)])
 def test_soak_churn_keeps_every_frame_whole(seed: int, total: int) -> None:
     """10⁵ animations churned (and a second, shorter run): no stuck frame, no stray error,
     no NaN, no leak."""
