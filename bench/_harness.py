@@ -36,6 +36,17 @@ def per_call(fn: Callable[[], object], *, repeats: int = 7, min_time: float = 0.
     return statistics.median(samples)
 
 
+def interleaved(*fns: Callable[[], object], rounds: int = 3) -> list[float]:
+    """Seconds per call of each ``fn``: the least, over ``rounds`` interleaved rounds, of
+    the median of 5 repeats (the machine is shared: interleaving exposes every fn to the
+    same load, so their ratios hold)."""
+    best = [float("inf")] * len(fns)
+    for _ in range(rounds):
+        for i, fn in enumerate(fns):
+            best[i] = min(best[i], per_call(fn, repeats=5))
+    return best
+
+
 def ns(seconds: float) -> str:
     """A duration in nanoseconds, three significant figures."""
     return f"{seconds * 1e9:.3g}"

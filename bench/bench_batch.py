@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import pytweening
 
-from bench._harness import ns, per_call, ratio, table, us
+from bench._harness import interleaved, ns, per_call, ratio, table, us
 from tweenlib import easing
 from tweenlib.batch import Driven, TweenBatch
 from tweenlib.easing._core import kernel
@@ -40,15 +40,6 @@ DT = 1.0 / 60.0
 PENNER = ["linear", "out_quad", "in_out_quad", "out_cubic", "in_out_cubic", "out_back",
           "out_bounce", "in_out_sine"]  # fmt: skip
 CSS = [*PENNER, "ease", "ease_in_out"]
-
-
-def _rounds(*fns: Callable[[], object], rounds: int = 3) -> list[float]:
-    """The least, over interleaved rounds, of the median of 5 repeats of each ``fn``."""
-    best = [float("inf")] * len(fns)
-    for _ in range(rounds):
-        for i, fn in enumerate(fns):
-            best[i] = min(best[i], per_call(fn, repeats=5))
-    return best
 
 
 def _batch(eases: list[str], n: int = N, seed: int = 0) -> TweenBatch:
@@ -212,7 +203,7 @@ def run() -> str:
     churned, singles = _batch(PENNER, seed=5), _batch(PENNER, seed=7)
     driver = in_tweener(_batch(PENNER))  # the same rows as ``penner``
     one, two, tweens, recs = _object_peers()
-    times = _rounds(
+    times = interleaved(
         lambda: linear.update(DT), lambda: penner.update(DT), lambda: css.update(DT),
         _floor(penner), one, two, tweens, recs, _churn(churned, False), _churn(singles, True),
         lambda: churned.update(DT), lambda: driver.update(DT),

@@ -20,11 +20,10 @@ Durations are long enough that nothing finishes while it is timed (steady state)
 from __future__ import annotations
 
 import random
-from collections.abc import Callable
 
 import pytweening
 
-from bench._harness import ns, per_call, ratio, table
+from bench._harness import interleaved, ns, ratio, table
 from tweenlib.motion import SmoothDamp
 from tweenlib.tween import Tween, Tweener
 
@@ -117,7 +116,7 @@ def _tween_rows() -> list[list[object]]:
         for tw in values:
             tw.update(DT)
 
-    t_ours, t_rec, t_list, t_scalar, t_gen, t_val = _rounds(
+    t_ours, t_rec, t_list, t_scalar, t_gen, t_val = interleaved(
         ours, peer_records, peer_lists, ours_scalar, ours_general, ours_values
     )
     peer = "pytweening loop"
@@ -140,16 +139,6 @@ def _noop() -> None:
     pass
 
 
-def _rounds(*fns: Callable[[], object], rounds: int = 3) -> list[float]:
-    """Seconds per call of each ``fn``: the least, over interleaved rounds, of the median of
-    5 repeats (the machine is shared: interleaving exposes every fn to the same load)."""
-    best = [float("inf")] * len(fns)
-    for _ in range(rounds):
-        for i, fn in enumerate(fns):
-            best[i] = min(best[i], per_call(fn, repeats=5))
-    return best
-
-
 def _follow_rows() -> list[list[object]]:
     objs, goals = _targets(2)
     tweener = Tweener()
@@ -167,7 +156,7 @@ def _follow_rows() -> list[list[object]]:
         for o, sd, g in dampers:
             o.x = sd.update(DT, g)
 
-    t_ours, t_hand = _rounds(ours, by_hand)
+    t_ours, t_hand = interleaved(ours, by_hand)
     return [
         ["Tweener.update, 10,000 smooth_damp follows", ns(t_ours / N),
          "SmoothDamp.update + setattr loop", ns(t_hand / N), ratio(t_ours, t_hand)],

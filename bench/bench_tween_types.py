@@ -24,7 +24,7 @@ from typing import Any
 
 import pytweening
 
-from bench._harness import ns, per_call, ratio, table
+from bench._harness import interleaved, ns, ratio, table
 from tweenlib.tween import Tweener
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -149,15 +149,6 @@ def _hand(kind: str, n: int) -> Callable[[], None]:
     return {"vector2": vectors, "rect.center": centers}.get(kind, colors)
 
 
-def _rounds(*fns: Callable[[], object], rounds: int = 3) -> list[float]:
-    """The least, over interleaved rounds, of the median of 5 repeats (shared machine)."""
-    best = [float("inf")] * len(fns)
-    for _ in range(rounds):
-        for i, fn in enumerate(fns):
-            best[i] = min(best[i], per_call(fn, repeats=5))
-    return best
-
-
 def run() -> str:
     """The table as Markdown (per-tween times in ns, ratio ours / hand loop)."""
     pygame.init()
@@ -165,7 +156,7 @@ def run() -> str:
     rows = []
     for kind in PATHS:
         for n in COUNTS:
-            t_ours, t_hand = _rounds(_ours(kind, n), _hand(kind, n))
+            t_ours, t_hand = interleaved(_ours(kind, n), _hand(kind, n))
             rows.append([kind, f"{n:,}", ns(t_ours / n), ns(t_hand / n), ratio(t_ours, t_hand)])
     return (
         "Per frame, dt = 1/60 s, ease in_out_cubic; the least of 3 interleaved rounds of "

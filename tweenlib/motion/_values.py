@@ -292,3 +292,21 @@ def per_second(kind: str, dx: Any, dt: float) -> Any:
         return out
     comps = tuple(min(max(float(c) / dt, -MAX), MAX) for c in dx)
     return comps if kind == SEQ else type(dx)(*comps)
+
+
+def flow_step(
+    kind: str, flow: tuple[float, float, float, float], x: Any, v: Any, g: Any
+) -> tuple[Any, Any]:
+    """A damped oscillator's linear flow ``(a11, a12, a21, a22)`` applied to the state:
+    ``x' = g + a11·(x − g) + a12·v``, ``v' = a21·(x − g) + a22·v`` (SmoothDamp's and
+    Spring's step, see ``_damped``). Where ``x − g`` or a product overflows, twice the step
+    of the halved state: the flow is linear, so the scaling is exact (the same bits)."""
+    a11, a12, a21, a22 = flow
+    y = sub(kind, x, g)
+    x1, v1 = affine(kind, g, a11, y, a12, v), comb(kind, a21, y, a22, v)
+    if finite(kind, x1) and finite(kind, v1):
+        return x1, v1
+    hx, hv, hg = halve(kind, x), halve(kind, v), halve(kind, g)
+    y = sub(kind, hx, hg)
+    x1, v1 = affine(kind, hg, a11, y, a12, hv), comb(kind, a21, y, a22, hv)
+    return scale(kind, 2.0, x1), scale(kind, 2.0, v1)

@@ -191,7 +191,7 @@ class SmoothDamp:
             x, v = self._far_flow(x, v, u, t_far)
             rest = dt - t_far
         if not far:
-            x, v = _near(kind, critical_flow(w, rest), x, v, g)
+            x, v = vals.flow_step(kind, critical_flow(w, rest), x, v, g)
         return x, v, far
 
     def _far_flow(self, x: Any, v: Any, u: Any, t: Any) -> tuple[Any, Any]:
@@ -238,21 +238,6 @@ class SmoothDamp:
             f"SmoothDamp(value={self.value!r}, smooth_time={self._smooth_time!r}, "
             f"max_speed={self._max_speed!r}, velocity={self.velocity!r})"
         )
-
-
-def _near(kind: str, flow: Any, x: Any, v: Any, g: Any) -> tuple[Any, Any]:
-    """The near phase's linear step; where ``x − g`` or a product overflows, twice the step
-    of the halved state (the flow is linear: exact scaling, the same bits)."""
-    a11, a12, a21, a22 = flow
-    y = vals.sub(kind, x, g)
-    x1, v1 = vals.affine(kind, g, a11, y, a12, v), vals.comb(kind, a21, y, a22, v)
-    if vals.finite(kind, x1) and vals.finite(kind, v1):
-        return x1, v1
-    hx, hv, hg = vals.halve(kind, x), vals.halve(kind, v), vals.halve(kind, g)
-    y = vals.sub(kind, hx, hg)
-    x1 = vals.affine(kind, hg, a11, y, a12, hv)
-    v1 = vals.comb(kind, a21, y, a22, hv)
-    return vals.scale(kind, 2.0, x1), vals.scale(kind, 2.0, v1)
 
 
 def _gap(excess: Any, along: Any, top: float, a: float, t: float) -> Any:

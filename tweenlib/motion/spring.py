@@ -152,7 +152,7 @@ class Spring:
             return vals.export(self._kind, self._x, self._as_list)
         kind = self._kind
         with np.errstate(over="ignore", invalid="ignore"):  # checked just below
-            x, v = _step(kind, self._flow(dt), self._x, self._v, self._g)
+            x, v = vals.flow_step(kind, self._flow(dt), self._x, self._v, self._g)
         if not (vals.finite(kind, x) and vals.finite(kind, v)):
             raise vals.refuse_overflow(dt, self.target)
         self._x, self._v = x, v
@@ -201,17 +201,3 @@ class Spring:
             f"Spring(value={self.value!r}, target={self.target!r}, stiffness={self._k!r}, "
             f"damping={self._c!r}, mass={self._m!r}, velocity={self.velocity!r})"
         )
-
-
-def _step(kind: str, flow: Coefficients, x: Any, v: Any, g: Any) -> tuple[Any, Any]:
-    """The flow applied to the state; where ``x − g`` or a product overflows, twice the
-    step of the halved state (the flow is linear: exact scaling, the same bits)."""
-    a11, a12, a21, a22 = flow
-    y = vals.sub(kind, x, g)
-    x1, v1 = vals.affine(kind, g, a11, y, a12, v), vals.comb(kind, a21, y, a22, v)
-    if vals.finite(kind, x1) and vals.finite(kind, v1):
-        return x1, v1
-    hx, hv, hg = vals.halve(kind, x), vals.halve(kind, v), vals.halve(kind, g)
-    y = vals.sub(kind, hx, hg)
-    x1, v1 = vals.affine(kind, hg, a11, y, a12, hv), vals.comb(kind, a21, y, a22, hv)
-    return vals.scale(kind, 2.0, x1), vals.scale(kind, 2.0, v1)

@@ -31,7 +31,8 @@ from typing import Any
 import numpy as np
 
 from tweenlib.interpolate import Prepared
-from tweenlib.tween._lean import Broken, batchable, consume, deref
+from tweenlib.tween._lean import batchable, consume, deref
+from tweenlib.tween._rowset import Broken, Group, RowSet
 
 __all__ = ["TYPED_BATCH_MIN", "TypedRow", "TypedRows"]
 
@@ -69,13 +70,14 @@ def _builder(prep: Prepared) -> Callable[[Any], Any] | None:
     return build if callable(build) else None
 
 
-class _Group:
+class _Group(Group[TypedRow]):
     """Typed rows sharing ease, alive-check, reference kind, width and builder."""
 
-    __slots__ = ("build", "check", "dur", "ease", "end", "live", "names", "nlive", "objs",
-                 "rows", "start", "t_act")  # fmt: skip
+    __slots__ = ("build", "check", "dur", "ease", "end", "names", "objs", "rows", "start",
+                 "t_act")  # fmt: skip
 
     def __init__(self, rows: list[TypedRow], strong: bool) -> None:
+        super().__init__([r.tween for r in rows])
         self.rows = rows
         self.t_act = np.array([r.t_act for r in rows])
         self.dur = np.array([r.dur for r in rows])
@@ -86,15 +88,13 @@ class _Group:
         plain = all(r.name is not None for r in rows)
         self.names: list[str] | None = [str(r.name) for r in rows] if plain else None
         self.objs = [r.ref() for r in rows] if strong else None  # (strong: never collected)
-        self.live = np.ones(len(rows), dtype=bool)
-        self.nlive = len(rows)
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         u = now - self.t_act
         over = u >= self.dur
         if over.any():
             for i in np.flatnonzero(over & self.live).tolist():
-                self._take_out(i, fell)
+                self.take_out(i, fell)
         e = np.asarray(self.ease(np.clip(u / self.dur, 0.0, 1.0)))[:, None]
         cols = ((1.0 - e) * self.start + e * self.end).tolist()
         if self.build is not None:
@@ -119,79 +119,45 @@ class _Group:
             row = rows[i]
             obj = row.ref()
             if obj is None or (check and not obj.alive()):
-                self._take_out(i, fell)
+                self.take_out(i, fell)
                 continue
             try:
                 row.set(obj, values[i])
             except Exception as exc:
-                self._take_out(i, None)
+                self.take_out(i, None)
                 broken.append((row.tween, exc))
-
-    def _take_out(self, i: int, fell: list[Any] | None) -> None:
-        if self.live[i]:
-            self.live[i] = False
-            self.nlive -= 1
-            if fell is not None:
-                fell.append(self.rows[i].tween)
-
-    def drop_left(self) -> None:
-        for i, row in enumerate(self.rows):
-            if self.live[i] and not row.tween._fast:
-                self.live[i] = False
-                self.nlive -= 1
 
     def live_rows(self) -> list[TypedRow]:
         return [self.rows[i] for i in np.flatnonzero(self.live).tolist()]
 
 
-class TypedRows:
-    """All typed rows of one Tweener: a scalar tail and, from ``batch_min`` rows, groups."""
+class TypedRows(RowSet[TypedRow]):
+    """All typed rows of one Tweener (see ``_rowset`` for the tail and the groups)."""
 
     def __init__(self, batch_min: float = TYPED_BATCH_MIN) -> None:
-        self.batch_min = batch_min
-        self._tail: list[TypedRow] = []
-        self._groups: list[_Group] = []
-        self._left = False
+        super().__init__(batch_min)
 
-    def __len__(self) -> int:
-        return len(self._tail) + sum(g.nlive for g in self._groups)
+    def _tween(self, row: TypedRow) -> Any:
+        return row.tween
 
-    @property
-    def groups(self) -> int:
-        """Number of groups on the batch path."""
-        return len(self._groups)
+    def _key(self, row: TypedRow) -> tuple[Any, ...] | None:
+        if not batchable(row.ease):
+            return None
+        strong = type(row.ref) is not weakref.ref
+        return (id(row.ease), row.check, strong, row.prep.width, _builder(row.prep),
+                type(row.prep))  # fmt: skip
 
-    def add(self, row: TypedRow) -> None:
-        self._tail.append(row)
+    def _group(self, rows: list[TypedRow], key: tuple[Any, ...]) -> _Group:
+        return _Group(rows, strong=key[2])
 
-    def left(self) -> None:
-        """A row's tween left the lean path (its ``_fast`` is now False)."""
-        self._left = True
-
-    def run(self, now: float, broken: Broken) -> list[Any]:
-        """Write every row's value at driver time ``now``; return the tweens that fell
-        (and add those whose write raised to ``broken``)."""
-        if self._left:
-            self._tail = [r for r in self._tail if r.tween._fast]
-            for g in self._groups:
-                g.drop_left()
-            self._left = False
-        fell: list[Any] = []
-        for g in self._groups:
-            if g.nlive:
-                g.run(now, fell, broken)
-        if self._tail:
-            self._run_tail(now, fell, broken)
-        return fell
-
-    def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> None:
+    def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> bool:
         keep = True
         for row in self._tail:
             u = now - row.t_act
             if u < row.dur:
                 obj = row.ref()
                 if obj is not None and (not row.check or obj.alive()):
-                    try:
+                    try:  # (the typed rows' per-row work dwarfs a try; free on 3.11+ anyway)
                         row.set(obj, row.prep.at(row.ease(u / row.dur)))
                     except Exception as exc:
                         broken.append((row.tween, exc))
@@ -199,33 +165,4 @@ class TypedRows:
                     continue
             fell.append(row.tween)
             keep = False
-        if not keep:
-            gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
-            self._tail = [r for r in self._tail if id(r.tween) not in gone]
-
-    def settle(self) -> None:
-        """Between frames: (re)build the groups when the tail or the dead rows grew large."""
-        live = sum(g.nlive for g in self._groups)
-        size = sum(len(g.rows) for g in self._groups)
-        tail = len(self._tail)
-        if live + tail < self.batch_min:
-            if self._groups:
-                self._tail = self._live_rows() + self._tail
-                self._groups = []
-            return
-        if tail * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
-            by_key: dict[tuple[Any, ...], list[TypedRow]] = {}
-            scalar: list[TypedRow] = []
-            for r in self._live_rows() + self._tail:
-                if not batchable(r.ease):
-                    scalar.append(r)
-                    continue
-                strong = type(r.ref) is not weakref.ref
-                build = _builder(r.prep)
-                key = (id(r.ease), r.check, strong, r.prep.width, build, type(r.prep))
-                by_key.setdefault(key, []).append(r)
-            self._groups = [_Group(rows, key[2]) for key, rows in by_key.items()]
-            self._tail = scalar
-
-    def _live_rows(self) -> list[TypedRow]:
-        return [r for g in self._groups for r in g.live_rows()]
+        return keep

@@ -1,0 +1,143 @@
+"""What the Tweener's two lean paths share: a scalar tail of rows and whole-array groups
+(internal; the float rows in ``_lean``, the rows of other types in ``_typed_rows``).
+
+Rows are added to the tail (a Python loop, no numpy call). Between frames :meth:`settle`
+regroups: from ``batch_min`` rows the rows whose ease has an array path are grouped by a
+key the kind of row gives (ease, alive-check, reference kind, and for typed rows the value
+builder) and run whole-array; the rest stay in the tail. Rows added later run in the tail
+until they are a quarter of the groups; rows that fall are masked out, and the groups are
+rebuilt when a quarter of them is dead. A row whose tween left the lean path for another
+reason (a control) is dropped at the next run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from typing import Any, Generic, TypeVar
+
+import numpy as np
+
+__all__ = ["Broken", "Group", "RowSet"]
+
+#: Tweens whose row raised, with the error (the Tweener kills them and raises after the frame).
+Broken = list[tuple[Any, Exception]]
+
+RowT = TypeVar("RowT")
+
+
+class Group(Generic[RowT]):
+    """The rows of one group: which are live, and the tweens they belong to."""
+
+    __slots__ = ("live", "nlive", "tweens")
+
+    def __init__(self, tweens: list[Any]) -> None:
+        self.tweens = tweens
+        self.live: np.ndarray[Any, np.dtype[np.bool_]] = np.ones(len(tweens), dtype=bool)
+        self.nlive = len(tweens)
+
+    def run(self, now: float, fell: list[Any], broken: Broken) -> None:
+        raise NotImplementedError
+
+    def live_rows(self) -> list[RowT]:
+        raise NotImplementedError
+
+    def take_out(self, i: int, fell: list[Any] | None) -> None:
+        """Mask row ``i`` out; its tween falls back to the general path if ``fell`` is given."""
+        if self.live[i]:
+            self.live[i] = False
+            self.nlive -= 1
+            if fell is not None:
+                fell.append(self.tweens[i])
+
+    def drop_left(self) -> None:
+        """Mask out rows whose tween left the lean path for another reason (a control)."""
+        for i, tw in enumerate(self.tweens):
+            if self.live[i] and not tw._fast:
+                self.live[i] = False
+                self.nlive -= 1
+
+
+class RowSet(Generic[RowT]):
+    """A scalar tail and, from ``batch_min`` rows (inf: never), whole-array groups."""
+
+    def __init__(self, batch_min: float) -> None:
+        self.batch_min = batch_min
+        self._tail: list[RowT] = []
+        self._groups: list[Group[RowT]] = []
+        self._left = False
+
+    # what a kind of row provides ---------------------------------------------------------
+    def _tween(self, row: RowT) -> Any:
+        raise NotImplementedError
+
+    def _key(self, row: RowT) -> Hashable | None:
+        """The row's group key, or None to keep it in the tail (an ease without an array
+        path)."""
+        raise NotImplementedError
+
+    def _group(self, rows: list[RowT], key: Any) -> Group[RowT]:
+        raise NotImplementedError
+
+    def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> bool:
+        """Run the tail; False if a row fell or broke (the tail is then filtered)."""
+        raise NotImplementedError
+
+    # shared -------------------------------------------------------------------------------
+    def __len__(self) -> int:
+        return len(self._tail) + sum(g.nlive for g in self._groups)
+
+    @property
+    def groups(self) -> int:
+        """Number of groups on the batch path (0: every row runs in the scalar loop)."""
+        return len(self._groups)
+
+    def add(self, row: RowT) -> None:
+        self._tail.append(row)
+
+    def left(self) -> None:
+        """A row's tween left the lean path (its ``_fast`` is now False)."""
+        self._left = True
+
+    def run(self, now: float, broken: Broken) -> list[Any]:
+        """Write every row's value at driver time ``now``; return the tweens that fell
+        (and add those whose row raised to ``broken``)."""
+        if self._left:
+            self._tail = [r for r in self._tail if self._tween(r)._fast]
+            for g in self._groups:
+                g.drop_left()
+            self._left = False
+        fell: list[Any] = []
+        for g in self._groups:
+            if g.nlive:
+                g.run(now, fell, broken)
+        if self._tail and not self._run_tail(now, fell, broken):
+            gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
+            self._tail = [r for r in self._tail if id(self._tween(r)) not in gone]
+        if len(fell) > 1:  # the rows of a tween with several properties fall together
+            fell = list({id(tw): tw for tw in fell}.values())
+        return fell
+
+    def settle(self) -> None:
+        """Between frames: regroup when the tail or the dead rows grew large."""
+        live = sum(g.nlive for g in self._groups)
+        size = sum(len(g.tweens) for g in self._groups)
+        tail = len(self._tail)
+        if live + tail < self.batch_min:
+            if self._groups:  # few rows left: back to the scalar path
+                self._tail = self._live_rows() + self._tail
+                self._groups = []
+            return
+        if tail * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
+            by_key: dict[Hashable, list[RowT]] = {}
+            scalar: list[RowT] = []
+            for r in self._live_rows() + self._tail:
+                key = self._key(r)
+                if key is None:
+                    scalar.append(r)
+                else:
+                    by_key.setdefault(key, []).append(r)
+            self._groups = [self._group(rows, key) for key, rows in by_key.items()]
+            self._tail = scalar
+
+    def _live_rows(self) -> list[RowT]:
+        return [r for g in self._groups for r in g.live_rows()]
