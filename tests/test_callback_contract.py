@@ -198,6 +198,8 @@ def test_arriving_backwards_is_being_just_before(
     t1 = _time(total, *stop)
     t2, t3 = t1 + (total - t1) * above, t1 + (total - t1) * ahead
     assume(t2 > t1)
+    # within float dust of an event a time counts as at it (the time model's one clamp)
+    assume(t1 * 8 == round(t1 * 8) or abs(t1 * 8 - round(t1 * 8)) > 1e-8)
     a.seek(t2, fire_callbacks=True)
     a.seek(t1, fire_callbacks=True)
     if t1 * 8 != round(t1 * 8):
@@ -244,18 +246,3 @@ def test_a_reversed_yoyo_composite_fires_its_steps_on_the_forward_passes_only() 
     seq.update(3.0)  # loops 2, 1, 0 backwards: loop 1 is mirrored, so it runs forwards
     assert log == ["start", "mid", "end"] * 3
     assert math.isclose(seq.elapsed, 0.0)
-
-
-def test_backwards_to_within_dust_of_the_end_takes_back_what_lies_at_the_end() -> None:
-    """A delayed zero-length step at a sequence's very end, sought back to one ulp before
-    it: taken back, and seeking there again fires nothing (the last loop has no next loop
-    for its end dust to start)."""
-    log: Log = []
-    seq = Sequence(
-        Call(lambda: log.append(("call", "c"))),
-        Tween(0.0, 1.0, 0.0, delay=0.25, on_start=lambda: log.append(("start", "s"))),
-    )
-    seq.seek(0.25, fire_callbacks=True)
-    seq.seek(0.24999999999999997, fire_callbacks=True)
-    assert seek_log(seq, log, 0.24999999999999997) == []
-    assert seek_log(seq, log, 0.25) == [("start", "s")]

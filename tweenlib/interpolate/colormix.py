@@ -187,7 +187,7 @@ def mix_array(a: FloatArray, b: FloatArray, t: FloatArray, space: str, hue: str)
         premul[hi] = False
         x[..., hi], y[..., hi] = fix_hue_array(x[..., hi], y[..., hi], hue)
     wa, wb = np.where(premul, aa, 1.0), np.where(premul, ab, 1.0)
-    out = (1.0 - tt) * x * wa + tt * y * wb
+    out = (1.0 - tt) * (x * wa) + tt * (y * wb)  # (the order of blend_ends, then the lerp)
     # divide only the premultiplied columns (a hue over a tiny alpha would overflow)
     out = out / np.where(premul & (alpha != 0.0), alpha, 1.0)
     if hi >= 0:

@@ -86,12 +86,7 @@ class _Group(Group[Row]):
         self.check = rows[0][8]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
-        u = now - self.t_act
-        over = u >= self.dur
-        if over.any():
-            for i in np.flatnonzero(over & self.live).tolist():
-                self.take_out(i, fell)
-        e = self.ease(np.clip(u / self.dur, 0.0, 1.0))
+        e = self.ease(self.knobs(now, self.t_act, self.dur, fell))
         vals = ((1.0 - e) * self.a + e * self.b).tolist()
         if self.nlive == len(vals) and not self.check:
             try:  # the common case as one C-level loop: deref, setattr

@@ -17,6 +17,8 @@ from typing import Any, Generic, TypeVar
 
 import numpy as np
 
+from tweenlib.typing import FloatArray
+
 __all__ = ["Broken", "Group", "RowSet"]
 
 #: Tweens whose row raised, with the error (the Tweener kills them and raises after the frame).
@@ -40,6 +42,16 @@ class Group(Generic[RowT]):
 
     def live_rows(self) -> list[RowT]:
         raise NotImplementedError
+
+    def knobs(self, now: float, t_act: FloatArray, dur: FloatArray, fell: list[Any]) -> FloatArray:
+        """``u / duration`` of every row at driver time ``now``, clipped to [0, 1]; the rows
+        whose play ended (``u >= duration``) are taken out and their tweens fall back."""
+        u = now - t_act
+        over = u >= dur
+        if over.any():
+            for i in np.flatnonzero(over & self.live).tolist():
+                self.take_out(i, fell)
+        return np.clip(u / dur, 0.0, 1.0)
 
     def take_out(self, i: int, fell: list[Any] | None) -> None:
         """Mask row ``i`` out; its tween falls back to the general path if ``fell`` is given."""

@@ -90,12 +90,8 @@ class _Group(Group[TypedRow]):
         self.objs = [r.ref() for r in rows] if strong else None  # (strong: never collected)
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
-        u = now - self.t_act
-        over = u >= self.dur
-        if over.any():
-            for i in np.flatnonzero(over & self.live).tolist():
-                self.take_out(i, fell)
-        e = np.asarray(self.ease(np.clip(u / self.dur, 0.0, 1.0)))[:, None]
+        ease: Any = self.ease  # (a built-in: it takes arrays too)
+        e = np.asarray(ease(self.knobs(now, self.t_act, self.dur, fell)))[:, None]
         cols = ((1.0 - e) * self.start + e * self.end).tolist()
         if self.build is not None:
             values = list(map(self.build, cols))

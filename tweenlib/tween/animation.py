@@ -8,8 +8,8 @@ Its state at ``t`` is a function of ``t`` alone, never of how ``t`` was reached.
 and the time ``r`` into it come from one exact remainder, ``r = fmod(t − delay, cycle)``
 (``fmod`` is exact in IEEE arithmetic), so the phase after an hour of 1/60 s frames is the
 phase of the exact time. A remainder within ``1e-9 × cycle`` of a loop end is float dust
-and counts as the start of the next loop (only dust is clamped: docs/architecture.md, Time);
-the last loop has no next one, so there a time just short of the end is just that.
+and counts as the start of the next loop, or as the end of the last one (only dust is
+clamped: docs/architecture.md, Time): ``t − delay`` for ``t = total`` may round below it.
 With ``yoyo`` the odd loops run mirrored in time, ``r → cycle − r``. Loop counts past 2**50
 are found in exact rational arithmetic, so a 5e-324 s loop after 1e308 s has its parity.
 
@@ -507,9 +507,11 @@ class Animation:
         r = math.fmod(u, c)  # exact: u − k·c for the integer k below
         q = (u - r) / c  # an integer up to rounding, while it is below 2**50
         k = int(q + 0.5) if q < 2**50 else int((Fraction(u) - Fraction(r)) / Fraction(c))
-        if c - r <= LOOP_DUST * c and (self._repeat == -1 or k < self._last):
-            k += 1  # float dust at a loop end: the next loop has begun (the last loop has
-            r = 0.0  # no next one: there a time just short of the end is just short of it)
+        if c - r <= LOOP_DUST * c:  # float dust at the loop end: the next loop has begun
+            k += 1
+            r = 0.0
+            if self._repeat != -1 and k > self._last:
+                return self._last, c  # (the last loop's end: t − delay rounded below it)
         return k, r
 
     def _loop_start(self, k: int) -> float:
@@ -538,9 +540,7 @@ class Animation:
         else:
             r = np.fmod(u, c)
             k = np.round((u - r) / c)
-            dust = c - r <= LOOP_DUST * c  # as _phase: loop-end dust starts the next loop,
-            if self._repeat != -1:  # but the last loop has no next one
-                dust &= k < self._last
+            dust = c - r <= LOOP_DUST * c  # as _phase: loop-end dust starts the next loop
             k = np.where(dust, k + 1.0, k)
             p = np.where(dust, 0.0, r) / c
             if self._yoyo:
