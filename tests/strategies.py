@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from hypothesis import strategies as st
+
+from tweenlib.tween import Animation, Call, Parallel, Sequence, Timeline, Tween, Wait
 
 #: A knob value on the closed unit interval.
 unit = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
@@ -20,3 +24,52 @@ def points(
 ) -> st.SearchStrategy[list[tuple[float, ...]]]:
     """Lists of ``dim``-dimensional points."""
     return st.lists(st.tuples(*[coord] * dim), min_size=min_size, max_size=max_size)
+
+
+#: A callback log: ``(event, name)`` in firing order.
+Log = list[tuple[str, str]]
+
+
+def build_tree(spec: Any, log: Log, leaves: list[Tween] | None = None) -> Animation:
+    """A fresh animation for a random tree ``spec`` whose callbacks append ``(event, name)``
+    to ``log`` (names ``#0``, ``#1``... in build order); its value tweens go to ``leaves``.
+
+    Leaves: ``("tween", duration, delay, repeat, yoyo)``, ``("snap", delay)`` (a zero-length
+    tween), ``("wait", seconds)``, ``("call",)``. Nodes: ``(kind, children, delay, repeat,
+    yoyo, ats)`` with kind ``"seq"``, ``"par"`` or ``"tl"`` (a timeline placing its even
+    children at ``ats`` and the others 0.125 s after the previous start)."""
+    names: list[str] = []
+
+    def make(spec: Any) -> Animation:
+        name = f"#{len(names)}"
+        names.append(name)
+
+        def cb(event: str) -> Any:
+            return lambda: log.append((event, name))
+
+        kinds = {"on_start": cb("start"), "on_repeat": cb("repeat"), "on_complete": cb("complete")}
+        kind = spec[0]
+        if kind == "tween":
+            _, dur, delay, rep, yoyo = spec
+            tw = Tween(0.0, 1.0, dur, "in_out_cubic", delay=delay, repeat=rep, yoyo=yoyo, **kinds)
+            if leaves is not None:
+                leaves.append(tw)
+            return tw
+        if kind == "snap":
+            return Tween(0.0, 1.0, 0.0, delay=spec[1], **kinds)
+        if kind == "wait":
+            return Wait(spec[1])
+        if kind == "call":
+            return Call(cb("call"))
+        kind, kids_spec, delay, rep, yoyo, ats = spec
+        kids = [make(k) for k in kids_spec]
+        if kind == "seq":
+            return Sequence(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
+        if kind == "par":
+            return Parallel(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
+        tl = Timeline(delay=delay, repeat=rep, yoyo=yoyo, **kinds)
+        for i, kid in enumerate(kids):
+            tl.add(kid, at=ats[i] if i % 2 == 0 else "<+=0.125")
+        return tl
+
+    return make(spec)

@@ -19,7 +19,8 @@ from typing import Any
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from tweenlib.tween import Animation, Call, Parallel, Sequence, Timeline, Tween, Wait
+from tests.strategies import Log, build_tree
+from tweenlib.tween import Animation, Call, Sequence, Wait
 
 eighths = st.integers(0, 6).map(lambda n: n / 8)
 
@@ -28,7 +29,9 @@ def tree_specs(repeats: st.SearchStrategy[int]) -> st.SearchStrategy[Any]:
     """Random animation trees: Sequence/Parallel/Timeline of tweens (delays, repeats,
     yoyo), zero-length tweens, waits and calls, nested."""
     leaf = st.one_of(
-        st.tuples(st.just("tween"), eighths, eighths, repeats, st.booleans()),
+        st.tuples(st.just("tween"), eighths, eighths, repeats, st.booleans()).map(
+            lambda t: (*t[:3], 0 if t[1] == 0.0 else t[3], t[4])
+        ),  # (a zero-length tween repeats instantly; kept simple)
         st.tuples(st.just("snap"), eighths),  # a zero-length tween, maybe delayed
         st.tuples(st.just("wait"), st.integers(1, 6).map(lambda n: n / 8)),
         st.tuples(st.just("call")),
@@ -49,45 +52,11 @@ def tree_specs(repeats: st.SearchStrategy[int]) -> st.SearchStrategy[Any]:
 
 trees = tree_specs(st.integers(0, 2))
 once_trees = tree_specs(st.just(0))  # no loop boundaries anywhere
-Log = list[tuple[str, str]]
-
-
-def build(spec: Any, log: Log, names: list[str]) -> Animation:
-    """A fresh animation for ``spec``; its callbacks append ``(event, name)`` to ``log``."""
-    name = f"#{len(names)}"
-    names.append(name)
-
-    def cb(event: str) -> Any:
-        return lambda: log.append((event, name))
-
-    kinds = {"on_start": cb("start"), "on_repeat": cb("repeat"), "on_complete": cb("complete")}
-    kind = spec[0]
-    if kind == "tween":
-        _, dur, delay, rep, yoyo = spec
-        if dur == 0.0:
-            rep = 0  # (a zero-length tween repeats instantly; kept simple)
-        return Tween(0.0, 1.0, dur, "in_out_cubic", delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    if kind == "snap":
-        return Tween(0.0, 1.0, 0.0, delay=spec[1], **kinds)
-    if kind == "wait":
-        return Wait(spec[1])
-    if kind == "call":
-        return Call(cb("call"))
-    kind, kids_spec, delay, rep, yoyo, ats = spec
-    kids = [build(k, log, names) for k in kids_spec]
-    if kind == "seq":
-        return Sequence(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    if kind == "par":
-        return Parallel(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    tl = Timeline(delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    for i, kid in enumerate(kids):
-        tl.add(kid, at=ats[i] if i % 2 == 0 else "<+=0.125")
-    return tl
 
 
 def fresh(spec: Any) -> tuple[Animation, Log]:
     log: Log = []
-    return build(spec, log, []), log
+    return build_tree(spec, log), log
 
 
 def seek_log(anim: Animation, log: Log, t: float) -> Log:

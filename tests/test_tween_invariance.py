@@ -14,6 +14,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from tests.strategies import build_tree
 from tweenlib import easing
 from tweenlib.tween import (
     MAX_REPEATS_PER_UPDATE,
@@ -55,42 +56,10 @@ def _node(children: st.SearchStrategy[Any]) -> st.SearchStrategy[Any]:
 trees = st.recursive(leaf, _node, max_leaves=6)
 
 
-def build(
-    spec: Any, log: list[tuple[str, str]], leaves: list[Tween], names: list[str]
-) -> Animation:
-    """A fresh animation for ``spec`` whose callbacks append ``(event, name)`` to ``log``."""
-    name = f"#{len(names)}"
-    names.append(name)
-
-    def cb(event: str) -> Any:
-        return lambda: log.append((event, name))
-
-    kinds = {"on_start": cb("start"), "on_repeat": cb("repeat"), "on_complete": cb("complete")}
-    if spec[0] == "tween":
-        _, dur, delay, rep, yoyo = spec
-        tw = Tween(0.0, 1.0, dur, "in_out_cubic", delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-        leaves.append(tw)
-        return tw
-    if spec[0] == "wait":
-        return Wait(spec[1])
-    if spec[0] == "call":
-        return Call(cb("call"))
-    kind, kids_spec, delay, rep, yoyo, ats = spec
-    kids = [build(k, log, leaves, names) for k in kids_spec]
-    if kind == "seq":
-        return Sequence(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    if kind == "par":
-        return Parallel(*kids, delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    tl = Timeline(delay=delay, repeat=rep, yoyo=yoyo, **kinds)
-    for i, kid in enumerate(kids):
-        tl.add(kid, at=ats[i] if i % 2 == 0 else "<+=0.125")
-    return tl
-
-
 def fresh(spec: Any) -> tuple[Animation, list[tuple[str, str]], list[Tween]]:
     log: list[tuple[str, str]] = []
     leaves: list[Tween] = []
-    return build(spec, log, leaves, []), log, leaves
+    return build_tree(spec, log, leaves), log, leaves
 
 
 def split(span: float, cuts: list[float]) -> list[float]:
