@@ -24,6 +24,9 @@ from tweenlib.interpolate import (
     to_hex,
     to_space,
 )
+from tweenlib.interpolate.color import emit_color, emit_colors
+from tweenlib.interpolate.colormix import blend_result, blend_result_rows, round_half_up_rows
+from tweenlib.interpolate.spaces import SPACES as _ALL_SPACES
 
 channel = st.floats(min_value=0.0, max_value=255.0, allow_nan=False)
 rgb_f = st.tuples(channel, channel, channel)
@@ -370,3 +373,73 @@ def test_numpy_integer_channels_count_as_ints() -> None:
     red = (np.uint8(255), np.uint8(0), np.uint8(0))
     out = lerp_color(red, (0, 255, 0), 0.5)
     assert out == (255, 255, 0) and all(type(c) is int for c in out)
+
+
+# --- many colours at once: the whole-array twins of blend_result and emit_color ----------
+
+
+_coord = st.floats(min_value=-400.0, max_value=400.0, allow_nan=False)
+_alpha = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
+
+
+def _blend_rows(space: str, raw: list[tuple[float, float, float, float]]) -> np.ndarray:
+    """Rows of blended columns scaled into the ranges ``space`` meets (lightness 0-1 and
+    small a/b for OKLab; 0-1 channels for RGB), premultiplied like blend_ends."""
+    rows = np.array(raw, dtype=np.float64)
+    if space in ("oklab", "oklch"):
+        rows[:, 0] = np.abs(rows[:, 0]) / 400.0
+        rows[:, 1] /= 1000.0
+        if space == "oklab":
+            rows[:, 2] /= 1000.0
+    elif space in ("rgb", "linear"):
+        rows[:, :3] = rows[:, :3] / 300.0
+    elif space == "hsv":
+        rows[:, 1:3] = np.abs(rows[:, 1:3]) / 380.0
+    hue = {"hsv": 0, "oklch": 2}.get(space)
+    for i in range(3):
+        if i != hue:
+            rows[:, i] *= rows[:, 3]
+    return rows
+
+
+@given(
+    raw=st.lists(st.tuples(_coord, _coord, _coord, _alpha), min_size=1, max_size=20),
+    space=st.sampled_from(_ALL_SPACES),
+)
+def test_blend_result_rows_is_blend_result_of_each_row(
+    raw: list[tuple[float, float, float, float]], space: str
+) -> None:
+    """Bit for bit in HSV and RGB; within an ulp of numpy's pow elsewhere; and rounded to
+    whole channels always exactly the scalar's rounding."""
+    rows = _blend_rows(space, raw)
+    got = blend_result_rows(rows, space)
+    want = np.array([blend_result(r, space) for r in rows.tolist()])
+    if space in ("hsv", "rgb"):
+        assert np.array_equal(got, want)
+    else:
+        assert np.allclose(got, want, rtol=0.0, atol=1e-12)
+    assert np.array_equal(round_half_up_rows(rows, got, space), np.floor(want + 0.5))
+
+
+def test_round_half_up_rows_settles_a_channel_at_a_rounding_boundary() -> None:
+    """A channel landing on k + 0.5 (where an ulp of pow could round it either way) is
+    rounded as the scalar blend rounds it."""
+    target = 127.5 / 255.0  # sRGB channel whose 0-255 value is exactly 127.5 (scalar)
+    lin = ((target + 0.055) / 1.055) ** 2.4
+    rows = np.array([[lin, lin, lin, 1.0]])
+    blended = blend_result_rows(rows, "linear")
+    want = np.floor(np.array(blend_result(rows[0].tolist(), "linear")) + 0.5)
+    assert np.array_equal(round_half_up_rows(rows, blended, "linear")[0], want)
+
+
+@pytest.mark.parametrize(
+    "kind", ["hex", (tuple, True), (tuple, False), (list, True), (list, False), pygame.Color]
+)
+@pytest.mark.parametrize("n", [3, 4])
+def test_emit_colors_is_emit_color_of_each_row(kind: Any, n: int) -> None:
+    rng = np.random.default_rng(7)
+    rgba = rng.uniform(0.0, 255.0, (50, 4))
+    rgba[0] = (0.5, 254.5, 127.5, 255.0)  # halves round up
+    got = emit_colors(kind, rgba, np.floor(rgba + 0.5), n)
+    want = [emit_color(kind, tuple(r), n) for r in rgba.tolist()]
+    assert got == want and [type(g) for g in got] == [type(w) for w in want]

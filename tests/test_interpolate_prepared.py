@@ -17,6 +17,7 @@ from tests.helpers import numpy_calls
 from tweenlib.interpolate import (
     HUE_METHODS,
     SPACES,
+    BuildsRows,
     Components,
     Preparable,
     Prepared,
@@ -41,10 +42,26 @@ def lerp_row(x: Sequence[float], y: Sequence[float], t: float) -> list[float]:
     return [(1.0 - t) * p + t * q for p, q in zip(x, y, strict=True)]
 
 
+def check_rows(p: Prepared, ts: Sequence[float], exact: bool = True) -> None:
+    """rows_builder(block)[i] == from_columns(block[i]) for a block of blended rows (exact,
+    or to 1e-12 where numpy's pow may differ from the C library's by an ulp)."""
+    assert isinstance(p, BuildsRows)
+    assert p.start_columns is not None and p.end_columns is not None
+    block = np.array([lerp_row(p.start_columns, p.end_columns, t) for t in ts])
+    got, want = p.rows_builder(block), [p.from_columns(row) for row in block.tolist()]
+    assert [type(v) for v in got] == [type(v) for v in want]
+    if exact:
+        assert got == want
+    else:
+        for g, w in zip(got, want, strict=True):
+            assert tuple(g) == pytest.approx(tuple(w), rel=1e-12, abs=1e-12)
+
+
 def check_columns(p: Prepared, t: float) -> None:
-    """from_columns(lerp of the columns) == at(t)."""
+    """from_columns(lerp of the columns) == at(t); the rows builder agrees."""
     assert p.start_columns is not None and p.end_columns is not None
     assert p.width == len(p.start_columns) == len(p.end_columns)
+    check_rows(p, [t, 0.5, 0.0, 1.0])
     back, want = p.from_columns(lerp_row(p.start_columns, p.end_columns, t)), p.at(t)
     assert type(back) is type(want)
     if not isinstance(want, float):
@@ -108,6 +125,8 @@ def test_colours_match_lerp_color(
         assert back == want  # ints after lerp_color's rounding
     else:
         assert back == pytest.approx(want, abs=1e-9)
+    # many rows at once: the same ints (floats to an ulp of numpy's pow)
+    check_rows(p, [t, 0.25, 0.5, 0.75], exact=isinstance(a[0], int) or space in ("hsv", "rgb"))
 
 
 @given(
@@ -128,6 +147,7 @@ def test_hex_strings_round_trip(
     assert p.at(0.0) is ha and p.at(1.0) is hb
     assert p.start_columns is not None and p.end_columns is not None
     assert p.from_columns(lerp_row(p.start_columns, p.end_columns, t)) == v
+    check_rows(p, [t, 0.5, 0.1])
 
 
 def test_hex_string_blends_as_colour_without_space() -> None:

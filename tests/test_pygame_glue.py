@@ -398,3 +398,34 @@ def test_the_engine_works_without_pygame() -> None:
     )
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "ok"
+
+
+@pytest.mark.parametrize("cls", [pygame.Vector2, pygame.Vector3])
+def test_vector_rows_builder_gives_from_columns_bit_for_bit(cls: type) -> None:
+    """Many vectors at once (the batch path) equal from_columns row by row, −0.0 kept."""
+    from tweenlib.interpolate import prepare
+
+    dim = len(cls())
+    p = prepare(cls(*range(dim)), cls(*([5.0] * dim)))
+    block = np.array([[-0.0] * dim, [1.5] * dim, [1e300] * dim, [-2.25] * dim])
+    got, want = p.rows_builder(block), [p.from_columns(r) for r in block.tolist()]
+    assert [type(v) for v in got] == [cls] * 4
+    assert [tuple(v) for v in got] == [tuple(v) for v in want]
+    assert math.copysign(1.0, got[0][0]) == -1.0
+
+
+def test_round_rect_rows_is_round_rect_attribute_of_each_row() -> None:
+    """The Rect writer's whole-array form rounds half up as the scalar one; it declines
+    (None) what the scalar form would refuse or cannot be a pair."""
+    from tweenlib.pygame_glue.rects import round_rect_rows
+    from tweenlib.tween.props import writer_for, writer_rows
+
+    pairs = np.array([[399.7, -0.5], [2.5, 1.0], [-3.5, 1e9]])
+    assert round_rect_rows(pairs) == [round_rect_attribute(tuple(r)) for r in pairs.tolist()]
+    ones = np.array([[3.5], [-0.5], [7.0]])
+    assert round_rect_rows(ones) == [round_rect_attribute(r[0]) for r in ones.tolist()]
+    for bad in ([[math.inf, 0.0]], [[math.nan]], [[1e300, 0.0]], [[1.0, 2.0, 3.0]]):
+        assert round_rect_rows(np.array(bad)) is None
+    sprite = pygame.sprite.Sprite()
+    sprite.rect = pygame.Rect(0, 0, 4, 4)
+    assert writer_rows(writer_for(sprite, "rect.center")) is round_rect_rows

@@ -17,15 +17,36 @@ pygame = pytest.importorskip("pygame")
 EASES = ["linear", "in_out_cubic", "out_back", "out_bounce", "in_out_sine"]
 
 
+class Body:
+    def __init__(self) -> None:
+        self.x = 2.0
+
+
 class Thing:
     def __init__(self) -> None:
         self.x = 1.0
         self.pos = pygame.Vector2(3.0, -4.0)
+        self.pos3 = pygame.Vector3(1.0, 2.0, 3.0)
         self.size = (10.0, 20.0, 30.0)
         self.rect = pygame.Rect(5, 6, 10, 10)
+        self.frect = pygame.FRect(5.5, 6.0, 10.0, 10.0) if hasattr(pygame, "FRect") else None
         self.color = pygame.Color(200, 30, 90)
         self.tint = (10, 200, 30)
+        self.ftint = (10.5, 200.0, 30.25)
+        self.ltint = [10, 200, 30, 128]
         self.hex = "#102030"
+        self.hex8 = "#10203040"
+        self.body = Body()
+        self._box = pygame.Rect(0, 0, 8, 8)
+
+    @property
+    def box(self) -> Any:
+        """A rect handed out as a copy (its owner must be assigned back)."""
+        return pygame.Rect(self._box)
+
+    @box.setter
+    def box(self, value: Any) -> None:
+        self._box = pygame.Rect(value)
 
 
 class Slotted:
@@ -47,13 +68,21 @@ def _props(kind: str) -> tuple[dict[str, Any], dict[str, Any]]:
         "tint oklab": ({"tint": (250, 10, 200)}, {"space": "oklab"}),
         "tint oklch": ({"tint": (0, 10, 250)}, {"space": "oklch"}),
         "hex": ({"hex": "#ff8000"}, {}),
+        "hex8": ({"hex8": "#ff800080"}, {"space": "oklch"}),
+        "vector3": ({"pos3": (9.0, -1.0, 0.5)}, {}),
+        "float tint": ({"ftint": (0.0, 20.5, 255.0)}, {"space": "linear"}),
+        "list tint": ({"ltint": [250, 0, 10, 0]}, {"space": "oklab"}),
+        "body.x": ({"body.x": -7.5}, {}),
+        "box.center": ({"box.center": (40.0, 33.0)}, {}),
+        "frect.center": ({"frect.center": (40.25, 33.0)}, {}),
         "mixed": ({"x": 5.0, "pos": (1.0, 1.0), "color": (0, 0, 255)}, {}),
         "slotted": ({"x": -3.0, "pos": (8.0, 9.0)}, {}),
     }[kind]
 
 
 KINDS = ["vector2", "tuple", "rect.center", "rect.x", "Color", "tint oklab", "tint oklch",
-         "hex", "mixed", "slotted"]  # fmt: skip
+         "hex", "hex8", "vector3", "float tint", "list tint", "body.x", "box.center", "mixed",
+         "slotted"] + (["frect.center"] if hasattr(pygame, "FRect") else [])  # fmt: skip
 
 
 def _state(obj: Any, props: dict[str, Any]) -> list[Any]:
@@ -155,3 +184,20 @@ def test_hex_strings_tween_and_stay_hex_strings() -> None:
     assert isinstance(thing.hex, str) and thing.hex.startswith("#") and len(thing.hex) == 7
     tweener.update(0.5)
     assert thing.hex == "#ff8000"
+
+
+def test_with_rows_and_writer_rows() -> None:
+    """A writer's whole-array form is attached, found, and refused when not callable."""
+    import numpy as np
+
+    from tweenlib.tween.props import with_rows, writer_rows
+
+    def double(v: float) -> float:
+        return 2 * v
+
+    assert writer_rows(double) is None and writer_rows(None) is None
+    with_rows(double, lambda block: (2 * block[:, 0]).tolist())
+    form = writer_rows(double)
+    assert form is not None and form(np.array([[1.5]])) == [3.0]
+    with pytest.raises(TypeError, match="rows must be callable"):
+        with_rows(double, 3)  # type: ignore[arg-type]

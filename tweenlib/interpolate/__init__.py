@@ -32,9 +32,11 @@ from tweenlib.interpolate.color import (
     to_space,
 )
 from tweenlib.interpolate.prepared import (
+    BuildsRows,
     Components,
     Preparable,
     Prepared,
+    RowsBuilder,
     prepare,
     prepare_color,
     with_prepare,
@@ -51,10 +53,12 @@ from tweenlib.typing import Interpolator
 __all__ = [
     "HUE_METHODS",
     "SPACES",
+    "BuildsRows",
     "Components",
     "Interpolator",
     "Preparable",
     "Prepared",
+    "RowsBuilder",
     "from_space",
     "interpolate",
     "interpolator_for",

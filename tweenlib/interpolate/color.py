@@ -141,6 +141,29 @@ def emit_color(kind: Any, rgba: Rgba, n: int) -> Any:
     return kind(ir, ig, ib, ia)  # pygame.Color (or a subclass)
 
 
+def emit_colors(kind: Any, rgba: FloatArray, whole: FloatArray, n: int) -> list[Any]:
+    """:func:`emit_color` of every row: ``rgba`` of shape ``(m, 4)`` on 0-255 (in range) and
+    ``whole``, the same rows rounded half up (``floor(c + 0.5)``, see
+    :func:`~tweenlib.interpolate.colormix.round_half_up_rows`), which the int kinds use.
+
+    >>> rgba = np.array([[255.0, 127.5, 0.0, 255.0]])
+    >>> emit_colors("hex", rgba, np.floor(rgba + 0.5), 3)
+    ['#ff8000']
+    """
+    if type(kind) is tuple:
+        container, ints = kind
+        channels = (whole.astype(np.int64) if ints else rgba)[:, :n].T.tolist()
+        values = list(zip(*channels, strict=True))
+        return values if container is tuple else list(map(container, values))
+    r, g, b, a = whole.astype(np.int64).T
+    if kind == "hex":  # (the packed int printed as hex digits: one format a colour)
+        if n == 4:
+            return [f"#{p:08x}" for p in ((r << 24) | (g << 16) | (b << 8) | a).tolist()]
+        return [f"#{p:06x}" for p in ((r << 16) | (g << 8) | b).tolist()]
+    # pygame.Color reads one 0xRRGGBBAA int faster than four channels
+    return list(map(kind, ((r << 24) | (g << 16) | (b << 8) | a).tolist()))
+
+
 def parse_color(color: ColorLike) -> tuple[float, float, float, float]:
     """Any accepted colour as ``(r, g, b, a)`` floats on 0-255 (alpha 255 when it has none).
 

@@ -33,6 +33,7 @@ __all__ = [
     "Columns",
     "blend_ends",
     "blend_result",
+    "blend_result_rows",
     "fix_hue",
     "fix_hue_array",
     "mix_array",
@@ -156,6 +157,42 @@ def blend_result(row: Sequence[float], space: str) -> Rgba:
     return (_clip255(r), _clip255(g), _clip255(bb), _clip255(alpha))
 
 
+def blend_result_rows(rows: FloatArray, space: str) -> FloatArray:
+    """:func:`blend_result` of every row of ``rows`` (shape ``(..., 4)``): the same IEEE
+    operations in the same order, whole-array, so every result is the scalar one bit for
+    bit, except that numpy's ``pow`` (the sRGB encoding of ``linear``, ``oklab`` and
+    ``oklch``) may differ from the C library's by an ulp (see :func:`round_half_up_rows`
+    for results rounded to whole channels).
+
+    >>> blend_result_rows(np.array([[-60.0, 0.75, 0.75, 0.75]]), "hsv").tolist()
+    [[255.0, 0.0, 255.0, 191.25]]
+    """
+    alpha = rows[..., 3:4]
+    with np.errstate(over="ignore"):  # (a subnormal alpha: inf, as the scalar division)
+        coords = rows[..., :3] / np.where(alpha != 0.0, alpha, 1.0)
+    hi = HUE_INDEX.get(space, -1)
+    if hi >= 0:  # (a hue is not premultiplied: wrapped, not divided)
+        coords[..., hi] = rows[..., hi] % 360.0
+    rgb = np.clip(from_space_array(coords, space), 0.0, 1.0)
+    out: FloatArray = 255.0 * np.concatenate([rgb, np.clip(alpha, 0.0, 1.0)], axis=-1)
+    return out
+
+
+def round_half_up_rows(rows: FloatArray, blended: FloatArray, space: str) -> FloatArray:
+    """``floor(c + 0.5)`` of ``blended = blend_result_rows(rows, space)``, equal to rounding
+    the scalar :func:`blend_result` of each row: a row with a channel within 1e-9 of a
+    rounding boundary (where an ulp of ``pow`` could tip it) is blended again by the
+    scalar function. Returns floats holding whole numbers, shape ``(m, 4)``."""
+    shifted = blended + 0.5
+    whole = np.floor(shifted)
+    if space in ("linear", "oklab", "oklch"):
+        frac = shifted - whole
+        near = np.flatnonzero(((frac < 1e-9) | (frac > 1.0 - 1e-9)).any(axis=-1))
+        for i in near.tolist():
+            whole[i] = np.floor(np.array(blend_result(rows[i].tolist(), space)) + 0.5)
+    return whole
+
+
 def mix_scalar(a: Rgba, b: Rgba, t: float, space: str, hue: str) -> Rgba:
     """Blend two RGBA colours (0-255) at ``t`` in ``space``: pure Python, clipped RGBA out;
     ``blend_result((1 - t)·x + t·y)`` with ``x, y = blend_ends(a, b)``."""
@@ -188,10 +225,5 @@ def mix_array(a: FloatArray, b: FloatArray, t: FloatArray, space: str, hue: str)
         x[..., hi], y[..., hi] = fix_hue_array(x[..., hi], y[..., hi], hue)
     wa, wb = np.where(premul, aa, 1.0), np.where(premul, ab, 1.0)
     out = (1.0 - tt) * (x * wa) + tt * (y * wb)  # (the order of blend_ends, then the lerp)
-    # divide only the premultiplied columns (a hue over a tiny alpha would overflow)
-    out = out / np.where(premul & (alpha != 0.0), alpha, 1.0)
-    if hi >= 0:
-        out[..., hi] %= 360.0
-    rgb = np.clip(from_space_array(out, space), 0.0, 1.0)
-    res = 255.0 * np.concatenate([rgb, np.clip(alpha, 0.0, 1.0)], axis=-1)
+    res = blend_result_rows(np.concatenate([out, alpha], axis=-1), space)
     return np.where(tt == 0.0, a, np.where(tt == 1.0, b, res))

@@ -10,7 +10,13 @@ and converts both ends once and returns a :class:`Prepared`:
   the blend is the plain lerp ``row[i] = (1 - t)·start_columns[i] + t·end_columns[i]``, or
   None when the value has no column form (then only ``at`` blends it);
 * ``from_columns(row)``: a blended row back as a value: ``from_columns(lerp of the columns at
-  t)`` equals ``at(t)``.
+  t)`` equals ``at(t)``;
+* optionally ``rows_builder`` (:class:`BuildsRows`): a function turning an ``(m, width)``
+  array of blended rows into the ``m`` values ``from_columns`` gives, in one call (numpy
+  over the rows: a colour's conversion back to sRGB, the rounding of its channels); the
+  same function object for every prepared whose rows can share a call, so an engine can
+  group them by it. Every built-in type has one; a user type without it takes
+  ``from_columns`` row by row.
 
 Columns per type: a number is 1 column; a tuple, list or pygame vector one per component
 (the same kind back; ints in give floats); a colour (``space=`` given, a hex string, or a
@@ -45,14 +51,21 @@ An interpolator opts in by having a ``prepare(a, b)`` method that returns a
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from tweenlib._validate import choice, finite_array
-from tweenlib.interpolate.color import emit_color, read_color
-from tweenlib.interpolate.colormix import HUE_METHODS, blend_ends, blend_result
+from tweenlib.interpolate.color import emit_color, emit_colors, read_color
+from tweenlib.interpolate.colormix import (
+    HUE_METHODS,
+    blend_ends,
+    blend_result,
+    blend_result_rows,
+    round_half_up_rows,
+)
 from tweenlib.interpolate.registry import (
     interpolator_for,
     lerp_array,
@@ -60,11 +73,16 @@ from tweenlib.interpolate.registry import (
     lerp_sequence,
 )
 from tweenlib.interpolate.spaces import SPACES
+from tweenlib.typing import FloatArray
 
 __all__ = [
+    "BuildsRows",
     "Components",
     "Preparable",
     "Prepared",
+    "RowsBuilder",
+    "components_rows",
+    "is_numeric",
     "prepare",
     "prepare_color",
     "with_prepare",
@@ -93,6 +111,18 @@ class Prepared(Protocol):
         ...
 
 
+#: Values of many blended rows at once: ``(m, width)`` float array in, ``m`` values out.
+RowsBuilder = Callable[[FloatArray], list[Any]]
+
+
+@runtime_checkable
+class BuildsRows(Protocol):
+    """A :class:`Prepared` that builds the values of many rows in one call (the batch path)."""
+
+    #: ``rows_builder(block)[i] == from_columns(block[i])`` for an ``(m, width)`` block.
+    rows_builder: RowsBuilder
+
+
 @runtime_checkable
 class Preparable(Protocol):
     """An interpolator that can prepare two ends (the fast path): ``prepare(a, b)``."""
@@ -105,13 +135,16 @@ class Components:
     columns, ``from_columns(row)`` is ``build(row)``; ``at(0.0)``/``at(1.0)`` give ``a``/``b``.
 
     ``build`` takes a list of floats. The columns must be finite (the caller checks them).
+    ``rows_builder`` (optional) builds many rows at once (:class:`BuildsRows`); it must give
+    what ``build`` gives.
 
     >>> p = Components((0, 0), (2, 4), (0.0, 0.0), (2.0, 4.0), tuple)
     >>> p.at(0.5), p.at(0.0), p.from_columns([1.0, 1.0])
     ((1.0, 2.0), (0, 0), (1.0, 1.0))
     """
 
-    __slots__ = ("_a", "_b", "_build", "_pairs", "end_columns", "start_columns", "width")
+    __slots__ = ("_a", "_b", "_build", "_pairs", "end_columns", "rows_builder", "start_columns",
+                 "width")  # fmt: skip
 
     def __init__(
         self,
@@ -120,8 +153,11 @@ class Components:
         start_columns: Sequence[float],
         end_columns: Sequence[float],
         build: Callable[[list[float]], Any],
+        rows_builder: RowsBuilder | None = None,
     ) -> None:
         self._a, self._b, self._build = a, b, build
+        #: ``build`` of every row (:func:`components_rows`) unless a faster one is given
+        self.rows_builder: RowsBuilder = rows_builder or components_rows(build)
         self.start_columns: tuple[float, ...] | None = tuple(map(float, start_columns))
         self.end_columns: tuple[float, ...] | None = tuple(map(float, end_columns))
         if len(self.start_columns) != len(self.end_columns):
@@ -150,10 +186,41 @@ class Components:
         return self._build
 
 
+@functools.cache
+def components_rows(build: Callable[[list[float]], Any]) -> RowsBuilder:
+    """The rows builder of :class:`Components` with ``build``: ``build`` of each row as a
+    list of floats (one function a ``build``, so rows of one type group together)."""
+
+    def rows(block: FloatArray) -> list[Any]:
+        return list(map(build, block.tolist()))
+
+    return rows
+
+
+def _number_rows(block: FloatArray) -> list[Any]:
+    """A number's rows builder: the floats of the one column."""
+    out: list[Any] = block[:, 0].tolist()
+    return out
+
+
+def is_numeric(prepared: Prepared) -> bool:
+    """Whether ``prepared``'s values are its columns as plain numbers: a number, or a tuple
+    or list of numbers (a writer that converts numbers, e.g. rounding, may then convert the
+    columns directly).
+
+    >>> is_numeric(prepare(1.0, 2.0)), is_numeric(prepare((0, 0), (1, 2)))
+    (True, True)
+    >>> is_numeric(prepare("#000", "#fff"))
+    False
+    """
+    return getattr(prepared, "rows_builder", None) in _NUMERIC_ROWS
+
+
 class _Number:
     """A number: one column, ``(1 - t)·a + t·b`` as a float (what ``lerp_number`` gives)."""
 
     __slots__ = ("_a", "_b", "_fa", "_fb", "end_columns", "start_columns", "width")
+    rows_builder: RowsBuilder = staticmethod(_number_rows)
 
     def __init__(self, a: Any, b: Any) -> None:
         lerp_number(a, b, 0.5)  # its checks and messages: b a number, both finite
@@ -199,13 +266,15 @@ class _Call:
 class _Color:
     """Two colours in their blending columns (:func:`blend_ends`); see :func:`prepare_color`."""
 
-    __slots__ = ("_a", "_b", "_kind", "_n", "_space", "end_columns", "start_columns", "width")
+    __slots__ = ("_a", "_b", "_kind", "_n", "_space", "end_columns", "rows_builder",
+                 "start_columns", "width")  # fmt: skip
 
     def __init__(self, a: Any, b: Any, space: str, hue: str) -> None:
         ca, alpha_a, self._kind = read_color("a", a)
         cb, alpha_b, _ = read_color("b", b)
         self._a, self._b, self._space = a, b, space
         self._n = 4 if alpha_a or alpha_b else 3  # as lerp_color: one shape throughout
+        self.rows_builder: RowsBuilder = _color_rows(self._kind, space, self._n)
         x, y = blend_ends(ca, cb, space, hue)
         self.width: int | None = 4
         self.start_columns: tuple[float, ...] | None = x
@@ -224,6 +293,18 @@ class _Color:
     def from_columns(self, row: Sequence[float]) -> Any:
         r = (float(row[0]), float(row[1]), float(row[2]), float(row[3]))
         return emit_color(self._kind, blend_result(r, self._space), self._n)
+
+
+@functools.cache
+def _color_rows(kind: Any, space: str, n: int) -> RowsBuilder:
+    """Colours of one kind, space and channel count, many rows at once: the whole-array
+    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike)."""
+
+    def rows(block: FloatArray) -> list[Any]:
+        rgba = blend_result_rows(block, space)
+        return emit_colors(kind, rgba, round_half_up_rows(block, rgba, space), n)
+
+    return rows
 
 
 class _Array:
@@ -333,6 +414,8 @@ def with_prepare(
     setattr(fn, "prepare", prep)  # noqa: B010 (a function's attribute: mypy needs setattr)
     return fn
 
+
+_NUMERIC_ROWS = frozenset((_number_rows, components_rows(tuple), components_rows(list)))
 
 with_prepare(lerp_number, _Number)
 with_prepare(lerp_sequence, _prepare_sequence)

@@ -99,7 +99,7 @@ def _inverse(m: Matrix) -> Matrix:
 
 M1_INV = _inverse(M1)
 M2_INV = _inverse(M2)
-_M1, _M2, _M1_INV, _M2_INV = (np.array(m) for m in (M1, M2, M1_INV, M2_INV))
+_M1, _M2 = np.array(M1), np.array(M2)
 
 
 def _mul(m: Matrix, x: float, y: float, z: float) -> Triple:
@@ -202,9 +202,10 @@ def rgb_to_hsv_array(rgb: FloatArray) -> FloatArray:
 
 def hsv_to_rgb_array(hsv: FloatArray) -> FloatArray:
     """Array form of :func:`hsv_to_rgb` on ``(..., 3)``."""
-    h = np.nan_to_num(hsv[..., 0:1], nan=0.0) / 60.0
+    hue, sat = hsv[..., 0:1], hsv[..., 1:2]
+    h = np.where(hue == hue, hue, 0.0) / 60.0  # (NaN as in the scalar form; inf stays inf)
     v = hsv[..., 2:3]
-    vs = v * np.nan_to_num(hsv[..., 1:2], nan=0.0)
+    vs = np.where(sat == sat, v * sat, 0.0)
     k = (np.array([5.0, 3.0, 1.0]) + h) % 6.0
     rgb: FloatArray = v - vs * np.clip(np.minimum(k, 4.0 - k), 0.0, 1.0)
     return rgb
@@ -249,10 +250,11 @@ def linear_to_oklab_array(rgb: FloatArray) -> FloatArray:
 
 
 def oklab_to_linear_array(lab: FloatArray) -> FloatArray:
-    """Array form of :func:`oklab_to_linear` on ``(..., 3)``."""
-    lms: FloatArray = lab @ _M2_INV.T
-    rgb: FloatArray = (lms * lms * lms) @ _M1_INV.T
-    return rgb
+    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: the scalar function itself
+    over the columns (its sums in its order, so every row is the scalar result bit for bit;
+    a matrix product may sum in another order)."""
+    rgb = oklab_to_linear(lab[..., 0], lab[..., 1], lab[..., 2])  # type: ignore[arg-type]
+    return np.stack(rgb, axis=-1)
 
 
 def oklab_to_oklch_array(lab: FloatArray) -> FloatArray:

@@ -15,9 +15,16 @@ import pygame
 
 from tweenlib.interpolate._checks import knob
 from tweenlib.interpolate.color import lerp_color
-from tweenlib.interpolate.prepared import Components, Prepared, prepare_color, with_prepare
+from tweenlib.interpolate.prepared import (
+    Components,
+    Prepared,
+    RowsBuilder,
+    prepare_color,
+    with_prepare,
+)
 from tweenlib.interpolate.registry import register_default
 from tweenlib.pygame_glue.rects import FRect, Rect, lerp_rect
+from tweenlib.typing import FloatArray
 
 __all__ = [
     "as_color",
@@ -94,7 +101,23 @@ def prepare_vector(a: Any, b: Any) -> Prepared:
     """
     lerp_vector(a, b, 0.5)  # its checks and messages
     cls = type(a)
-    return Components(a, b, tuple(a), tuple(b), cls)  # (a Vector2 takes a list of floats)
+    rows = _VECTOR_ROWS.get(cls)  # (a subclass: its own constructor, row by row)
+    return Components(a, b, tuple(a), tuple(b), cls, rows)  # (a Vector2 takes a list of floats)
+
+
+def _vector_rows(cls: type) -> RowsBuilder:
+    """Vectors of ``cls`` from rows: ``-0 + row``, pygame's addition of a sequence, which
+    builds a vector several times faster than its constructor; adding −0.0 gives every
+    component back bit for bit (−0.0 included)."""
+    negative_zero = cls(*([-0.0] * len(cls())))
+
+    def rows(block: FloatArray) -> list[Any]:
+        return [negative_zero + row for row in block.tolist()]
+
+    return rows
+
+
+_VECTOR_ROWS = {cls: _vector_rows(cls) for cls in _VECTORS}
 
 
 def prepare_pg_color(a: Any, b: Any) -> Prepared:

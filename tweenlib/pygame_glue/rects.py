@@ -17,8 +17,17 @@ import pygame
 
 from tweenlib._validate import real
 from tweenlib.interpolate._checks import knob
+from tweenlib.typing import FloatArray
 
-__all__ = ["FRect", "as_frect", "as_rect", "lerp_rect", "round_half_up", "round_rect_attribute"]
+__all__ = [
+    "FRect",
+    "as_frect",
+    "as_rect",
+    "lerp_rect",
+    "round_half_up",
+    "round_rect_attribute",
+    "round_rect_rows",
+]
 
 Rect = pygame.Rect
 #: ``pygame.FRect`` on pygame-ce, None on classic pygame (which has no float rect).
@@ -94,6 +103,27 @@ def round_rect_attribute(value: Any) -> Any:
         x, y = value
         return (_round_any(x, value), _round_any(y, value))
     return value
+
+
+def round_rect_rows(block: FloatArray) -> list[Any] | None:
+    """:func:`round_rect_attribute` of many values at once, as the Tweener's batch path
+    writes them: an ``(m, 1)`` block gives ints, ``(m, 2)`` int pairs; None for any other
+    width or a value too large or not finite (row by row, the scalar form says why).
+
+    >>> round_rect_rows(np.array([[399.7, -0.5], [2.5, 1.0]]))
+    [(400, 0), (3, 1)]
+    """
+    if block.shape[1] > 2 or not (np.abs(block) < _ROWS_LIMIT).all():
+        return None
+    whole = np.floor(block + 0.5).astype(np.int64)  # (round half up, as math.floor does)
+    if block.shape[1] == 1:
+        ints: list[Any] = whole[:, 0].tolist()
+        return ints
+    return list(zip(*whole.T.tolist(), strict=True))
+
+
+#: Values beyond pygame's coordinates (and NaN, which compares False) go row by row.
+_ROWS_LIMIT = 2.0**62
 
 
 def _round_any(c: Any, whole: Any) -> Any:

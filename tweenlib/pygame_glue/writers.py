@@ -20,12 +20,19 @@ from __future__ import annotations
 import pygame
 
 from tweenlib.pygame_glue.interpolators import keep_type
-from tweenlib.pygame_glue.rects import FRect, Rect, as_frect, as_rect, round_rect_attribute
-from tweenlib.tween.props import register_writer
+from tweenlib.pygame_glue.rects import (
+    FRect,
+    Rect,
+    as_frect,
+    as_rect,
+    round_rect_attribute,
+    round_rect_rows,
+)
+from tweenlib.tween.props import register_writer, with_rows
 
 __all__: list[str] = []
 
-register_writer(Rect, holds=as_rect, owns=round_rect_attribute)
+register_writer(Rect, holds=as_rect, owns=with_rows(round_rect_attribute, round_rect_rows))
 if FRect is not None:  # classic pygame has no FRect; its floats need no rounding
     register_writer(FRect, holds=as_frect)
 for _cls in (pygame.math.Vector2, pygame.math.Vector3, pygame.Color):

@@ -34,16 +34,13 @@ import numpy as np
 from tweenlib.easing import get, names
 from tweenlib.tween._rowset import Broken, Group, RowSet
 
-__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "consume", "deref"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "consume"]
 
 #: Rows from which the batch path is used.
 BATCH_MIN = 256
 
 Row = tuple[Any, ...]
 
-
-#: Calls a weak reference (the groups of weakly held targets; see ``_Group``).
-deref = weakref.ref.__call__
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
 consume: Callable[[Any], Any] = functools.partial(collections.deque, maxlen=0)
@@ -89,8 +86,9 @@ class _Group(Group[Row]):
         e = self.ease(self.knobs(now, self.t_act, self.dur, fell))
         vals = ((1.0 - e) * self.a + e * self.b).tolist()
         if self.nlive == len(vals) and not self.check:
-            try:  # the common case as one C-level loop: deref, setattr
-                objs = self.objs if self.objs is not None else map(deref, self.refs)
+            try:  # the common case: the targets, then one C-level setattr loop
+                # (a comprehension calls weak references faster than a map on 3.11+)
+                objs = self.objs if self.objs is not None else [r() for r in self.refs]
                 consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:

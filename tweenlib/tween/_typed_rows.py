@@ -6,33 +6,47 @@ when it started (:func:`tweenlib.interpolate.prepare`): ``start`` and ``end`` co
 vector, channels of a colour in its blending space) and the ``Prepared`` that turns a row
 of columns back into a value. Each frame, while ``u = now − t_act < duration``::
 
-    e     = ease(u / duration)
-    value = prepared.at(e)                                   scalar path (few rows)
-    value = prepared.from_columns((1 − e)·start + e·end)     batch path (numpy per group)
+    e      = ease(u / duration)
+    value  = prepared.at(e)                                  scalar path (few rows)
+    values = rows_builder((1 − e)·start + e·end)             batch path (numpy per group)
 
-then the property's own ``set`` (its writer, e.g. a ``Rect`` rounding, and a plain
+then the property's own write (``set``: its writer, e.g. a ``Rect`` rounding, and a plain
 ``setattr`` or the dotted path). The two paths give the same values: ``at`` is that very
-lerp over the same columns (the protocol's contract, tested for every built-in type).
-Nothing is read from the target or validated per frame.
+lerp over the same columns, and a rows builder gives what ``from_columns`` gives for each
+row (the protocol's contract, tested for every built-in type). Nothing is read from the
+target or validated per frame.
 
-Rows are grouped for the batch path by ease, alive-check, kind of reference and the
-value's builder (``Prepared.build`` where the value is built straight from its columns,
-a ``Vector2`` or a tuple: one C-level ``map`` over the rows); any other ``Prepared``
-converts its own row. A write that raises takes its row out as *broken* (the Tweener kills
-the tween); a gone target's row falls back to its tween, as on the float lean path.
+Rows are grouped for the batch path by ease, alive-check, kind of reference, width, how
+the values are made and how they are written, all chosen once per group:
+
+- values: the prepared value's ``rows_builder`` (a colour's conversion back to sRGB and
+  its rounding, whole-array), or for a writer of numbers with a whole-array form
+  (:func:`~tweenlib.tween.props.with_rows`: a ``Rect`` attribute's rounding) that form
+  over the columns;
+- write: ``setattr`` of each row's attribute, or of the last part of one dotted path on
+  its owner when the owner is the live object (``sprite.rect``: nothing to assign back),
+  or else each row's own path write.
+
+Rows whose value or writer has no whole-array form stay on the scalar path. A write that
+raises takes its row out as *broken* (the Tweener kills the tween); a gone target's row
+falls back to its tween, as on the float lean path.
 """
 
 from __future__ import annotations
 
+import operator
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
+from itertools import repeat
 from typing import Any
 
 import numpy as np
 
 from tweenlib.interpolate import Prepared
-from tweenlib.tween._lean import batchable, consume, deref
+from tweenlib.interpolate.prepared import is_numeric
+from tweenlib.tween._lean import batchable, consume
 from tweenlib.tween._rowset import Broken, Group, RowSet
+from tweenlib.tween.props import RowsForm, writer_rows
 
 __all__ = ["TYPED_BATCH_MIN", "TypedRow", "TypedRows"]
 
@@ -44,39 +58,63 @@ TYPED_BATCH_MIN = 32
 class TypedRow:
     """One property of a tween on the typed lean path (see the module docstring).
 
-    ``name`` is the attribute when ``set`` is a bare ``setattr`` of it (no writer, no
-    dotted path), else None; ``set(obj, value)`` always does the whole write."""
+    ``parts`` is the property's path (``("pos",)``, ``("rect", "center")``), ``writer``
+    the converter its values pass through (None: none, or one that hands back the very
+    values blended), ``set(obj, value)`` the whole write (writer, then ``put``) and
+    ``put(obj, value)`` the write of a value already converted."""
 
-    __slots__ = ("check", "dur", "ease", "name", "prep", "ref", "set", "t_act", "tween")
+    __slots__ = ("check", "dur", "ease", "parts", "prep", "put", "ref", "set", "t_act", "tween",
+                 "writer")  # fmt: skip
 
     def __init__(
         self,
         tween: Any,
         ref: Callable[[], Any],
-        name: str | None,
+        parts: tuple[str, ...],
+        writer: Callable[[Any], Any] | None,
         setter: Callable[[Any, Any], None],
+        put: Callable[[Any, Any], None],
         t_act: float,
         dur: float,
         prep: Prepared,
         ease: Callable[[float], float],
         check: bool,
     ) -> None:
-        self.tween, self.ref, self.name, self.set = tween, ref, name, setter
+        self.tween, self.ref, self.parts, self.writer = tween, ref, parts, writer
+        self.set, self.put = setter, put
         self.t_act, self.dur, self.prep, self.ease, self.check = t_act, dur, prep, ease, check
 
 
-def _builder(prep: Prepared) -> Callable[[Any], Any] | None:
-    build = getattr(prep, "build", None)
-    return build if callable(build) else None
+def _values_of(row: TypedRow) -> RowsForm | None:
+    """How the row's group turns blended columns into the values written: the prepared
+    value's rows builder (no writer), the writer's whole-array form (a writer of numbers
+    over numeric columns), else None (the row stays on the scalar path)."""
+    if row.writer is None:
+        return getattr(row.prep, "rows_builder", None)
+    rows = writer_rows(row.writer)
+    return rows if rows is not None and is_numeric(row.prep) else None
+
+
+def _live_owner(obj: Any, owner: Callable[[Any], Any]) -> bool:
+    """Whether the owner on a dotted path is the live object (it is handed out as itself,
+    not as a copy): then writing into it is the whole write, nothing to assign back."""
+    try:
+        return owner(obj) is owner(obj)
+    except Exception:
+        return False
 
 
 class _Group(Group[TypedRow]):
-    """Typed rows sharing ease, alive-check, reference kind, width and builder."""
+    """Typed rows sharing ease, alive-check, reference kind, width, values and write.
 
-    __slots__ = ("build", "check", "dur", "ease", "end", "names", "objs", "rows", "start",
-                 "t_act")  # fmt: skip
+    The write is chosen once for the group: ``setattr`` of each row's name (plain
+    attributes), ``setattr`` of the last part on the live owner (one dotted path), or each
+    row's own ``put`` (owners that hand out copies)."""
 
-    def __init__(self, rows: list[TypedRow], strong: bool) -> None:
+    __slots__ = ("check", "dur", "ease", "end", "last", "names", "objs", "owner", "refs",
+                 "rows", "start", "t_act", "values")  # fmt: skip
+
+    def __init__(self, rows: list[TypedRow], key: tuple[Any, ...]) -> None:
         super().__init__([r.tween for r in rows])
         self.rows = rows
         self.t_act = np.array([r.t_act for r in rows])
@@ -84,41 +122,65 @@ class _Group(Group[TypedRow]):
         self.start = np.array([r.prep.start_columns for r in rows], dtype=np.float64)
         self.end = np.array([r.prep.end_columns for r in rows], dtype=np.float64)
         self.ease, self.check = rows[0].ease, rows[0].check
-        self.build = _builder(rows[0].prep)
-        plain = all(r.name is not None for r in rows)
-        self.names: list[str] | None = [str(r.name) for r in rows] if plain else None
-        self.objs = [r.ref() for r in rows] if strong else None  # (strong: never collected)
+        self.values: RowsForm = key[4]
+        self.refs = [r.ref for r in rows]
+        self.objs = [r.ref() for r in rows] if key[2] else None  # (strong: never collected)
+        write = key[5]
+        self.names: list[str] | None = [r.parts[0] for r in rows] if write == "name" else None
+        self.owner: Callable[[Any], Any] | None = None
+        self.last = ""
+        if isinstance(write, tuple):  # ("owner", parts): one dotted path, live owners
+            parts = write[1]
+            self.owner, self.last = operator.attrgetter(".".join(parts[:-1])), parts[-1]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         ease: Any = self.ease  # (a built-in: it takes arrays too)
         e = np.asarray(ease(self.knobs(now, self.t_act, self.dur, fell)))[:, None]
-        cols = ((1.0 - e) * self.start + e * self.end).tolist()
-        if self.build is not None:
-            values = list(map(self.build, cols))
-        else:
-            values = [r.prep.from_columns(c) for r, c in zip(self.rows, cols, strict=True)]
-        if self.nlive == len(values) and self.names is not None and not self.check:
-            try:  # the common case as one C-level loop: deref, setattr
-                objs: Any = self.objs if self.objs is not None else map(deref, self._refs())
-                consume(map(setattr, objs, self.names, values))
-                return
+        block = (1.0 - e) * self.start + e * self.end
+        values = self.values(block)
+        if values is None:  # the writer could not convert them all: row by row
+            self._set_rows(block.tolist(), fell, broken)
+            return
+        if self.nlive == len(values) and not self.check:
+            try:  # the common case: the targets, then one C-level (owner,) setattr loop
+                objs = self.objs if self.objs is not None else [r() for r in self.refs]
+                if self.names is not None:
+                    consume(map(setattr, objs, self.names, values))
+                    return
+                if self.owner is not None:
+                    owners = map(self.owner, objs)
+                    consume(map(setattr, owners, repeat(self.last), values))
+                    return
             except Exception:
                 pass  # a target is gone or a write raised: row by row
         self._write_rows(values, fell, broken)
 
-    def _refs(self) -> list[Any]:
-        return [r.ref for r in self.rows]  # (weak references: the strong ones keep objs)
+    def _each_live(self, fell: list[Any]) -> list[tuple[int, TypedRow, Any]]:
+        """The live rows with their targets; gone targets fall back to their tweens."""
+        out = []
+        for i in np.flatnonzero(self.live).tolist():
+            row = self.rows[i]
+            obj = row.ref()
+            if obj is None or (self.check and not obj.alive()):
+                self.take_out(i, fell)
+            else:
+                out.append((i, row, obj))
+        return out
 
     def _write_rows(self, values: list[Any], fell: list[Any], broken: Broken) -> None:
-        rows, check = self.rows, self.check
-        for i in np.flatnonzero(self.live).tolist():
-            row = rows[i]
-            obj = row.ref()
-            if obj is None or (check and not obj.alive()):
-                self.take_out(i, fell)
-                continue
+        """Converted values, row by row (a row whose write raises is broken)."""
+        for i, row, obj in self._each_live(fell):
             try:
-                row.set(obj, values[i])
+                row.put(obj, values[i])
+            except Exception as exc:
+                self.take_out(i, None)
+                broken.append((row.tween, exc))
+
+    def _set_rows(self, cols: list[list[float]], fell: list[Any], broken: Broken) -> None:
+        """Blended columns, row by row through each row's value and writer."""
+        for i, row, obj in self._each_live(fell):
+            try:
+                row.set(obj, row.prep.from_columns(cols[i]))
             except Exception as exc:
                 self.take_out(i, None)
                 broken.append((row.tween, exc))
@@ -137,14 +199,20 @@ class TypedRows(RowSet[TypedRow]):
         return row.tween
 
     def _key(self, row: TypedRow) -> tuple[Any, ...] | None:
-        if not batchable(row.ease):
+        values = _values_of(row)
+        if values is None or not batchable(row.ease):
             return None
         strong = type(row.ref) is not weakref.ref
-        return (id(row.ease), row.check, strong, row.prep.width, _builder(row.prep),
-                type(row.prep))  # fmt: skip
+        write: Hashable = "name"
+        if len(row.parts) > 1:
+            obj = row.ref()
+            owner = operator.attrgetter(".".join(row.parts[:-1]))
+            live = obj is not None and _live_owner(obj, owner)
+            write = ("owner", row.parts) if live else "put"
+        return (id(row.ease), row.check, strong, row.prep.width, values, write)
 
     def _group(self, rows: list[TypedRow], key: tuple[Any, ...]) -> _Group:
-        return _Group(rows, strong=key[2])
+        return _Group(rows, key)
 
     def _run_tail(self, now: float, fell: list[Any], broken: Broken) -> bool:
         keep = True

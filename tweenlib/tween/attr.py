@@ -56,16 +56,14 @@ def _real(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def _writes_as_is(prop: _Prop) -> bool:
-    """Whether ``prop.set`` is a bare ``setattr``: a plain attribute whose writer (if any)
-    hands back the very values the tween blends (``keep_type(Vector2)`` given a Vector2)."""
-    if prop.name is None:
-        return False
+def _converting_writer(prop: _Prop) -> Callable[[Any], Any] | None:
+    """``prop``'s writer, or None when it has none or hands back the very values the tween
+    blends (``keep_type(Vector2)`` given a Vector2): then writing is ``prop.put`` alone."""
     if prop.writer is None:
-        return True
+        return None
     assert prop.prep is not None
     probe = prop.prep.at(0.5)
-    return prop.writer(probe) is probe
+    return None if prop.writer(probe) is probe else prop.writer
 
 
 def _check_kind(path: str, current: Any, given: Any) -> None:
@@ -105,8 +103,17 @@ class _Prop:
         self.writer: Callable[[Any], Any] | None = None  # see props.register_writer
 
     def set(self, obj: Any, value: Any) -> None:
+        """Write ``value`` to ``obj``'s property through the writer (``put`` inlined: this
+        runs for every property every frame on the scalar paths)."""
         if self.writer is not None:
             value = self.writer(value)
+        if self.name is not None:
+            setattr(obj, self.name, value)
+        else:
+            set_path(obj, self.parts, value)
+
+    def put(self, obj: Any, value: Any) -> None:
+        """Write an already converted ``value`` (the writer applied, or none needed)."""
         if self.name is not None:
             setattr(obj, self.name, value)
         else:
@@ -388,10 +395,9 @@ class PropTween(Animation):
         for prop in self._props:
             if prop.prep is None or prop.prep.width is None:
                 return None  # no column form: the general path
-            name = prop.name if _writes_as_is(prop) else None
             typed.append(
-                TypedRow(self, self._ref, name, prop.set, t_act, self._cycle, prop.prep,
-                         self._ease, self._alive)
+                TypedRow(self, self._ref, prop.parts, _converting_writer(prop), prop.set,
+                         prop.put, t_act, self._cycle, prop.prep, self._ease, self._alive)
             )  # fmt: skip
         return True, typed
 

@@ -9,6 +9,8 @@ Writers adapt a value to the attribute it is written to (registered per type wit
 :func:`register_writer`, e.g. by ``tweenlib.pygame_glue``): ``holds`` for an attribute whose
 current value is of that type (keep a ``Vector2`` a ``Vector2`` when the end is a tuple),
 ``owns`` for an attribute *of* an object of that type (round what goes into a ``Rect``).
+A writer of numbers may also have a whole-array form (:func:`with_rows`), which the
+Tweener's batch path uses to convert many rows in one call.
 
 Targets are held by weak reference when their type allows it, strongly otherwise. A target
 that has been garbage-collected, or that has an ``alive()`` method returning False (a
@@ -28,6 +30,7 @@ import numpy as np
 
 from tweenlib._glue import load_pygame_glue
 from tweenlib._validate import suggest
+from tweenlib.typing import FloatArray
 
 __all__ = [
     "add_offset",
@@ -38,7 +41,9 @@ __all__ = [
     "register_writer",
     "set_path",
     "split_path",
+    "with_rows",
     "writer_for",
+    "writer_rows",
 ]
 
 _RELATIVE = re.compile(r"^\s*([+-])=\s*(\S.*)$")
@@ -246,6 +251,34 @@ def register_writer(cls: type, *, holds: Writer | None = None, owns: Writer | No
             table[cls] = fn
         else:
             table.pop(cls, None)
+
+
+#: A writer's whole-array form: ``rows(block)`` for an ``(m, width)`` float block is
+#: ``[writer(v) for v in values]`` where ``values`` are the block's rows as numbers (a float
+#: for one column, a tuple for more), or None when it cannot say (a non-finite value, a
+#: width it does not know): the caller then converts row by row, where the writer's own
+#: errors name what is wrong.
+RowsForm = Callable[[FloatArray], "list[Any] | None"]
+
+
+def with_rows(writer: Writer, rows: RowsForm) -> Writer:
+    """Give ``writer`` its whole-array form ``rows`` (see :data:`RowsForm`); returns it.
+
+    >>> def halve(v): return v / 2
+    >>> halve = with_rows(halve, lambda block: (block[:, 0] / 2).tolist())
+    >>> writer_rows(halve)(np.array([[3.0], [5.0]]))
+    [1.5, 2.5]
+    """
+    if not callable(writer) or not callable(rows):
+        raise TypeError(f"writer and rows must be callable, got {writer!r} and {rows!r}")
+    setattr(writer, "rows", rows)  # noqa: B010 (a function's attribute: mypy needs setattr)
+    return writer
+
+
+def writer_rows(writer: Writer | None) -> RowsForm | None:
+    """The whole-array form of ``writer`` (:func:`with_rows`), or None if it has none."""
+    rows = getattr(writer, "rows", None)
+    return rows if callable(rows) else None
 
 
 def _lookup(table: dict[type, Writer], cls: type) -> Writer | None:
