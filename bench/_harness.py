@@ -1,7 +1,9 @@
 """Timing and reporting shared by every benchmark module.
 
-Timings are medians of repeats (the machine is shared and noisy); each table compares ours
-against peers measured in the same run, so the ratios mean more than the absolute numbers.
+Timings are medians of repeats of the CPU time this process spends (``time.process_time``):
+on a shared machine the wall clock also counts the slices other programs get, which made
+single-threaded timings swing by 2-3x under load; each table compares ours against peers
+measured in the same run, so the ratios mean more than the absolute numbers.
 """
 
 from __future__ import annotations
@@ -17,22 +19,26 @@ from pathlib import Path
 README = Path(__file__).with_name("README.md")
 
 
+#: The clock of every timing: CPU seconds of this process (see the module docstring).
+clock = time.process_time
+
+
 def per_call(fn: Callable[[], object], *, repeats: int = 7, min_time: float = 0.05) -> float:
-    """Median seconds per call of ``fn`` over ``repeats`` batches of auto-sized length."""
+    """Median CPU seconds per call of ``fn`` over ``repeats`` batches of auto-sized length."""
     number = 1
     while True:  # grow the batch until one batch takes at least min_time
-        start = time.perf_counter()
+        start = clock()
         for _ in range(number):
             fn()
-        if time.perf_counter() - start >= min_time:
+        if clock() - start >= min_time:
             break
         number *= 2
     samples = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = clock()
         for _ in range(number):
             fn()
-        samples.append((time.perf_counter() - start) / number)
+        samples.append((clock() - start) / number)
     return statistics.median(samples)
 
 

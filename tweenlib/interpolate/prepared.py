@@ -186,10 +186,11 @@ class Components:
         return self._build
 
 
-@functools.cache
+@functools.lru_cache(maxsize=1024)
 def components_rows(build: Callable[[list[float]], Any]) -> RowsBuilder:
     """The rows builder of :class:`Components` with ``build``: ``build`` of each row as a
-    list of floats (one function a ``build``, so rows of one type group together)."""
+    list of floats (one function a ``build``, so rows of one type group together; the cache
+    is bounded, since a ``prepare`` may make a new ``build`` every call)."""
 
     def rows(block: FloatArray) -> list[Any]:
         return list(map(build, block.tolist()))
@@ -336,7 +337,7 @@ def _prepare_sequence(a: Any, b: Any) -> Prepared:
     if all(isinstance(c, _REALS) for c in a) and all(isinstance(c, _REALS) for c in b):
         # a tuple subclass (a namedtuple) comes back as a plain tuple, as lerp_sequence does
         build: Callable[[list[float]], Any] = tuple if isinstance(a, tuple) else list
-        return Components(a, b, a, b, build)
+        return Components(a, b, a, b, build, _SEQUENCE_ROWS[build])
     return _Call(lerp_sequence, a, b)  # nested values: each component its own interpolator
 
 
@@ -415,7 +416,13 @@ def with_prepare(
     return fn
 
 
+#: The rows builders whose values are the columns as numbers (held here, so the bounded
+#: cache cannot make new ones for tuples and lists).
 _NUMERIC_ROWS = frozenset((_number_rows, components_rows(tuple), components_rows(list)))
+_SEQUENCE_ROWS: dict[Any, RowsBuilder] = {
+    tuple: components_rows(tuple),
+    list: components_rows(list),
+}
 
 with_prepare(lerp_number, _Number)
 with_prepare(lerp_sequence, _prepare_sequence)

@@ -206,9 +206,18 @@ def hsv_to_rgb_array(hsv: FloatArray) -> FloatArray:
     h = np.where(hue == hue, hue, 0.0) / 60.0  # (NaN as in the scalar form; inf stays inf)
     v = hsv[..., 2:3]
     vs = np.where(sat == sat, v * sat, 0.0)
-    k = (np.array([5.0, 3.0, 1.0]) + h) % 6.0
-    rgb: FloatArray = v - vs * np.clip(np.minimum(k, 4.0 - k), 0.0, 1.0)
+    k = _SECTOR_SHIFTS + h
+    if k.size and k.min() >= 0.0 and k.max() < 12.0:  # hues in [0°, 360°]: one turn at most
+        k = np.where(k >= 6.0, k - 6.0, k)  # = k % 6.0 bit for bit here (k − 6 is exact)
+    else:
+        k %= 6.0
+    ramp = np.maximum(np.minimum(np.minimum(k, 4.0 - k), 1.0), 0.0)  # (the scalar _ramp)
+    rgb: FloatArray = v - vs * ramp
     return rgb
+
+
+#: ``n`` of the HSV-to-RGB formula ``f(n)``, for red, green and blue.
+_SECTOR_SHIFTS = np.array([5.0, 3.0, 1.0])
 
 
 # --- OKLab / OKLCh (Ottosson 2020) ------------------------------------------------------
