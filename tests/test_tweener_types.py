@@ -201,3 +201,44 @@ def test_with_rows_and_writer_rows() -> None:
     assert form is not None and form(np.array([[1.5]])) == [3.0]
     with pytest.raises(TypeError, match="rows must be callable"):
         with_rows(double, 3)  # type: ignore[arg-type]
+
+
+def test_a_rows_builder_that_raises_breaks_only_its_row() -> None:
+    """A user type's one-call builder raising (one bad row) leaves the other rows written:
+    the group falls back to row by row, the bad tween is killed and its error raised."""
+    from tweenlib.interpolate import Components, register_interpolator
+
+    class Gauge:
+        def __init__(self, level: float) -> None:
+            self.level = level
+
+    def build(row: list[float]) -> Gauge:
+        if row[0] > 50.0:
+            raise ValueError(f"gauge overflow: {row[0]}")
+        return Gauge(row[0])
+
+    class GaugeBlend:
+        def __call__(self, a: Gauge, b: Gauge, t: float) -> Gauge:
+            return build([(1 - t) * a.level + t * b.level])
+
+        def prepare(self, a: Gauge, b: Gauge) -> Components:
+            return Components(a, b, (a.level,), (b.level,), build)
+
+    register_interpolator(Gauge, GaugeBlend())
+
+    class Meter:
+        def __init__(self) -> None:
+            self.gauge = Gauge(0.0)
+
+    meters = [Meter() for _ in range(6)]
+    tweener = Tweener(vectorize_from=2)
+    tweens = [
+        tweener.to(m, {"gauge": Gauge(100.0 if i == 0 else 10.0)}, 1.0, ease="linear")
+        for i, m in enumerate(meters)
+    ]
+    tweener.update(0.1)
+    tweener.update(0.1)  # (now grouped)
+    with pytest.raises(ValueError, match="gauge overflow"):
+        tweener.update(0.5)
+    assert tweens[0].killed and not any(t.killed for t in tweens[1:])
+    assert [m.gauge.level for m in meters[1:]] == pytest.approx([7.0] * 5)

@@ -137,8 +137,11 @@ class _Group(Group[TypedRow]):
         ease: Any = self.ease  # (a built-in: it takes arrays too)
         e = np.asarray(ease(self.knobs(now, self.t_act, self.dur, fell)))[:, None]
         block = (1.0 - e) * self.start + e * self.end
-        values = self.values(block)
-        if values is None:  # the writer could not convert them all: row by row
+        try:
+            values = self.values(block)
+        except Exception:  # (a user's rows builder) row by row, to isolate the row that raises
+            values = None
+        if values is None:  # not converted in one call: row by row
             self._set_rows(block.tolist(), fell, broken)
             return
         if self.nlive == len(values) and not self.check:
