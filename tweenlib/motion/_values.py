@@ -310,3 +310,26 @@ def flow_step(
     y = sub(kind, hx, hg)
     x1, v1 = affine(kind, hg, a11, y, a12, hv), comb(kind, a21, y, a22, hv)
     return scale(kind, 2.0, x1), scale(kind, 2.0, v1)
+
+
+def kicked(kind: str, velocity: Any, impulse: Any, like: Any) -> Any:
+    """``velocity + impulse`` with ``impulse`` checked like a velocity of ``like``'s kind
+    and shape (an array takes one impulse for every row); a sum past the float range is
+    refused, naming ``impulse``."""
+    dv = check("impulse", impulse, kind, like)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = comb(kind, 1.0, velocity, 1.0, dv)  # 1·v + 1·dv: exactly v + dv
+    if not finite(kind, out):
+        raise ValueError(
+            f"kick(impulse={_short(impulse)}) would carry the velocity past the float range "
+            f"(±{MAX!r}); nothing was changed"
+        )
+    return out
+
+
+def no_target(owner: str, ways: str) -> TypeError:
+    """The error of ``update(dt)`` on a motion that was never given a target."""
+    return TypeError(
+        f"update(dt) needs a target: this {owner} was never given one (pass update(dt, "
+        f"target){ways}), got target=None"
+    )

@@ -153,10 +153,16 @@ class Approach:
     5.545177444479562
     """
 
-    __slots__ = ("_g", "_h", "_hue", "_proto", "_space", "_x")
+    __slots__ = ("_g", "_h", "_hue", "_proto", "_space", "_targeted", "_x")
 
     def __init__(
-        self, value: Any, half_life: float, *, space: str | None = None, hue: str = "shorter"
+        self,
+        value: Any,
+        half_life: float,
+        *,
+        space: str | None = None,
+        hue: str = "shorter",
+        target: Any = None,
     ) -> None:
         self._h = vals.time_scale("half_life", half_life, _LN2)  # a finite velocity rate
         self._hue, self._proto = hue, None  # _proto: the colour whose kind the output takes
@@ -170,7 +176,9 @@ class Approach:
             self._proto, self._x = value, parse_color(value)
         else:  # dt = 0 checks value and hands back a fresh copy of it
             self._x = approach(value, value, 0.0, self._h)
-        self._g = self._x
+        self._g, self._targeted = self._x, False
+        if target is not None:
+            self.update(0.0, target)  # checks and takes it; the value stays
 
     @property
     def value(self) -> Any:
@@ -182,7 +190,8 @@ class Approach:
 
     @property
     def target(self) -> Any:
-        """The target of the last step (the starting value before any)."""
+        """The target followed: from ``target=`` or the last step (the starting value before
+        any)."""
         if self._proto is not None:
             return _colour_like(self._proto, self._g)
         g = self._g
@@ -206,22 +215,55 @@ class Approach:
         gap = vals.clamp(kind, vals.scale(kind, rate, vals.sub(kind, g, x)))
         return vals.export(kind, gap, kind == vals.SEQ and isinstance(x, list))
 
-    def step(self, dt: float, target: Any) -> Any:
-        """Move toward ``target`` by ``approach`` over ``dt``; returns the new value."""
+    def snap(self, value: Any) -> None:
+        """Jump to ``value``; the target is kept (the velocity, ``(ln 2 / h)·(target −
+        value)``, follows from the two: a first-order motion holds no velocity of its own).
+
+        >>> a = Approach(0.0, half_life=0.5, target=8.0)
+        >>> a.snap(6.0); a.update(0.5)  # half of the remaining gap of 2
+        7.0
+        """
+        if self._proto is not None:
+            self._x = parse_color(value)
+            return
+        x = self._x
+        kind = _arith_kind(x)
+        if kind is None:  # another interpolable type: it must be one of the same type
+            if type(value) is not type(x):
+                raise TypeError(
+                    f"value must be a {type(x).__name__} like the motion's, got "
+                    f"{type(value).__name__}"
+                )
+            self._x = copy.copy(value)
+            return
+        held = vals.check("value", value, kind, vals.check("value", x))
+        self._x = vals.export(kind, held, isinstance(x, list))
+
+    def update(self, dt: float, target: Any = None) -> Any:
+        """Move toward ``target`` (the held target if ``None``: from ``target=`` or the last
+        step) by ``approach`` over ``dt``; returns the new value."""
+        if target is None:
+            if not self._targeted:
+                raise vals.no_target("Approach", ", or Approach(..., target=)")
+            target = self._g
         if self._proto is None:
             x = approach(self._x, target, dt, self._h)
             if type(x) is float:  # floats are immutable: nothing to hold apart
-                self._x, self._g = x, target
+                self._x, self._g, self._targeted = x, target, True
                 return x
             self._x, self._g = x, copy.copy(target)  # held apart from the caller's object
+            self._targeted = True
             return self.value
         step, _ = _keep(dt, self._h)
-        g = parse_color(target)
+        g = target if target is self._g else parse_color(target)
         if step > 0.0:
             self._x = lerp_color(self._x, g, -math.expm1(-step * _LN2 / self._h),
                                  space=self._space, hue=self._hue)  # fmt: skip
-        self._g = g
+        self._g, self._targeted = g, True
         return self.value
+
+    #: The ``Motion`` step: ``update(dt, target)``.
+    step = update
 
     def arrived(self, tolerance: float) -> bool:
         """Whether ``|target − value| <= tolerance`` (Euclidean; every row for arrays)."""

@@ -54,7 +54,7 @@ def _spring(value: Any, **p: Any) -> Motion:
         if clash:
             raise ValueError(
                 f"method 'spring' takes half_life or stiffness/damping/mass, not both; "
-                f"got half_life={p['half_life']!r} and {clash}"
+                f"got half_life={p['half_life']!r} and {clash}; {_takes('spring')}"
             )
         return Spring.critical(value, value, **p)
     _require("spring", p, ("stiffness", "damping"))
@@ -64,7 +64,10 @@ def _spring(value: Any, **p: Any) -> Motion:
 def _require(method: str, params: dict[str, Any], names: tuple[str, ...]) -> None:
     missing = [n for n in names if n not in params]
     if missing:
-        raise ValueError(f"method {method!r} needs parameter(s) {missing}, got {sorted(params)}")
+        raise ValueError(
+            f"method {method!r} needs parameter(s) {missing}, got {sorted(params)}; "
+            f"{_takes(method)}"
+        )
 
 
 #: method -> (builder, required parameters, all accepted parameters)
@@ -75,8 +78,23 @@ _METHODS: dict[str, tuple[Callable[..., Motion], tuple[str, ...], tuple[str, ...
     "spring": (_spring, (), ("stiffness", "damping", "mass", "half_life", "velocity")),
 }
 
+#: method -> its parameter forms as error messages show them (optional ones in brackets).
+_FORMS: dict[str, str] = {
+    "approach": "half_life= [space=, hue=]",
+    "move_toward": "max_delta_per_second=",
+    "smooth_damp": "smooth_time= [max_speed=, velocity=]",
+    "spring": "stiffness=, damping= [mass=, velocity=], or half_life= [velocity=] (critically "
+    "damped, as Spring.critical)",
+}
+
 #: The method names ``make_motion`` accepts.
 METHODS = tuple(_METHODS)
+
+
+def _takes(method: str) -> str:
+    """What ``method`` takes, and what the others take, for an error message."""
+    others = ", ".join(f"{m}({_FORMS[m]})" for m in METHODS if m != method)
+    return f"method {method!r} takes {_FORMS[method]}; the other methods: {others}"
 
 
 def make_motion(method: str, value: Any, **params: Any) -> Motion:
@@ -95,14 +113,17 @@ def make_motion(method: str, value: Any, **params: Any) -> Motion:
     if method not in _METHODS:
         close = suggest(method, METHODS, cutoff=0.6)
         hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ";"
-        raise ValueError(f"unknown method {method!r}{hint} choose from {list(METHODS)}")
+        forms = ", ".join(f"{m}({_FORMS[m]})" for m in METHODS)
+        raise ValueError(f"unknown method {method!r}{hint} choose from {list(METHODS)}: {forms}")
     build, required, accepted = _METHODS[method]
     for name in params:
         if name not in accepted:
             close = suggest(name, accepted, 2, cutoff=0.6)
             hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ";"
+            elsewhere = [m for m in METHODS if name in _METHODS[m][2]]
+            owners = f" (a parameter of {' and '.join(map(repr, elsewhere))})" if elsewhere else ""
             raise ValueError(
-                f"unknown parameter {name!r} for method {method!r}{hint} it takes {list(accepted)}"
+                f"unknown parameter {name!r} for method {method!r}{owners}{hint} {_takes(method)}"
             )
     _require(method, params, required)
     return build(value, **params)

@@ -112,13 +112,15 @@ class MoveToward:
     (6.0, 8.0)
     """
 
-    __slots__ = ("_as_list", "_g", "_kind", "_rate", "_v", "_x")
+    __slots__ = ("_as_list", "_g", "_kind", "_rate", "_targeted", "_v", "_x")
 
-    def __init__(self, value: Any, max_delta_per_second: float) -> None:
+    def __init__(self, value: Any, max_delta_per_second: float, *, target: Any = None) -> None:
         self._rate = non_negative("max_delta_per_second", max_delta_per_second)
-        self._kind = vals.kind_of("value", value)
-        self._x = self._g = vals.check("value", value)
-        self._v = vals.zero(self._kind, self._x)
+        kind = vals.kind_of("value", value)
+        x = vals.check("value", value)
+        self._g = x if target is None else vals.check("target", target, kind, x)
+        self._kind, self._x, self._targeted = kind, x, target is not None
+        self._v = vals.zero(kind, x)
         self._as_list = isinstance(value, list)
 
     @property
@@ -127,7 +129,8 @@ class MoveToward:
 
     @property
     def target(self) -> Any:
-        """The target of the last step (the starting value before any)."""
+        """The target followed: from ``target=`` or the last step (the starting value before
+        any)."""
         return vals.export(self._kind, self._g, self._as_list)
 
     @property
@@ -136,8 +139,24 @@ class MoveToward:
         a component past the float range reads as ±1.8e308."""
         return vals.export(self._kind, self._v, self._as_list)
 
-    def step(self, dt: float, target: Any) -> Any:
-        """Move at most ``max_delta_per_second·dt`` toward ``target``; returns the new value."""
+    def snap(self, value: Any) -> None:
+        """Jump to ``value`` (the velocity of the last step reads zero); the target is kept.
+
+        >>> m = MoveToward(0.0, max_delta_per_second=2.0, target=10.0)
+        >>> m.snap(9.5); (m.update(1.0), m.velocity)
+        (10.0, 0.5)
+        """
+        kind = self._kind
+        x = vals.check("value", value, kind, self._x)
+        self._x, self._v = x, vals.zero(kind, x)
+
+    def update(self, dt: float, target: Any = None) -> Any:
+        """Move at most ``max_delta_per_second·dt`` toward ``target`` (the held target if
+        ``None``: from ``target=`` or the last step); returns the new value."""
+        if target is None:
+            if not self._targeted:
+                raise vals.no_target("MoveToward", ", or MoveToward(..., target=)")
+            target = self._g  # the held form: checking it again gives it back
         if (
             self._kind == vals.NUM
             and type(dt) is float
@@ -151,7 +170,7 @@ class MoveToward:
             v = (x - x0) / dt
             if not -1e309 < v < 1e309:  # past the float range: the largest float
                 v = math.copysign(vals.MAX, v)
-            self._x, self._g, self._v = x, target, v
+            self._x, self._g, self._v, self._targeted = x, target, v, True
             return x
         dt = vals.check_dt(dt)
         kind = self._kind
@@ -160,8 +179,11 @@ class MoveToward:
         x = vals.check("value", move_toward(self._x, g, reach), kind, self._x)
         dx = vals.sub(kind, x, self._x)
         self._v = vals.per_second(kind, dx, dt) if dt > 0.0 else vals.zero(kind, x)
-        self._x, self._g = x, g
+        self._x, self._g, self._targeted = x, g, True
         return vals.export(kind, x, self._as_list)
+
+    #: The ``Motion`` step: ``update(dt, target)``.
+    step = update
 
     def arrived(self, tolerance: float) -> bool:
         """Whether ``|target − value| <= tolerance`` (Euclidean; every row for arrays)."""

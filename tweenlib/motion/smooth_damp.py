@@ -28,6 +28,14 @@ the near phase then closes any offset it left. The phase and ``u`` are part of t
 and change only when the target changes (any update whose target differs from the last one
 re-aims), so for a fixed target every split agrees; a target that moves every frame
 behaves like Unity's per-frame clamp.
+
+The state can also be set between updates: ``velocity = v`` (any finite value of the
+value's kind), ``kick(impulse)`` (``v ← v + impulse``: recoil, a shove, screen shake) and
+``snap(value)`` (``x ← value, v ← 0``; the target is kept). Each is an exact new initial
+condition of the same solution, so the splits still agree from there on. ``update(dt)``
+without a target keeps following the one the motion holds (from ``target=`` when built,
+:meth:`SmoothDamp.retarget` or the last update); a jump by ``snap`` re-aims the far phase,
+as a new target does.
 """
 
 from __future__ import annotations
@@ -73,21 +81,30 @@ class SmoothDamp:
         "_omega",
         "_scalar",
         "_smooth_time",
+        "_targeted",
         "_v",
         "_x",
     )
 
     def __init__(
-        self, value: Any, smooth_time: float, max_speed: float = _INF, *, velocity: Any = None
+        self,
+        value: Any,
+        smooth_time: float,
+        max_speed: float = _INF,
+        *,
+        velocity: Any = None,
+        target: Any = None,
     ) -> None:
         st = vals.time_scale("smooth_time", smooth_time, 2.0)  # ω = 2 / smooth_time finite
         top = _INF if max_speed == _INF else positive("max_speed", max_speed)
         kind = vals.kind_of("value", value)
         x = vals.check("value", value)
         v = vals.zero(kind, x) if velocity is None else vals.check("velocity", velocity, kind, x)
+        g = x if target is None else vals.check("target", target, kind, x)
         self._kind, self._as_list = kind, isinstance(value, list)
         self._scalar = kind == vals.NUM  # the inlined float path in update
-        self._x, self._v, self._g = x, v, x  # starts at rest on its own target
+        self._x, self._v, self._g = x, v, x  # at rest on its own target until given one
+        self._targeted = False
         self._smooth_time, self._omega = st, 2.0 / st
         self._max_speed, self._limit = top, top * st
         if kind == vals.ARR:
@@ -95,6 +112,8 @@ class SmoothDamp:
             self._dir: Any = np.zeros_like(x)
         else:
             self._far, self._dir = False, None
+        if target is not None:
+            self._take(g, "target")
 
     @property
     def value(self) -> Any:
@@ -103,12 +122,18 @@ class SmoothDamp:
 
     @property
     def velocity(self) -> Any:
-        """The current velocity ``dx/dt`` (same kind as the value)."""
+        """The current velocity ``dx/dt`` (same kind as the value); settable to any finite
+        value of that kind and shape (an array takes one velocity for every row)."""
         return vals.export(self._kind, self._v, self._as_list)
+
+    @velocity.setter
+    def velocity(self, velocity: Any) -> None:
+        self._v = vals.check("velocity", velocity, self._kind, self._x)
 
     @property
     def target(self) -> Any:
-        """The target of the last update (the starting value before any)."""
+        """The target followed: from ``target=``, :meth:`retarget` or the last update (the
+        starting value before any)."""
         return vals.export(self._kind, self._g, self._as_list)
 
     @property
@@ -119,11 +144,67 @@ class SmoothDamp:
     def max_speed(self) -> float:
         return self._max_speed
 
-    def update(self, dt: float, target: Any) -> Any:
-        """Advance ``dt`` seconds toward ``target`` and return the new value.
-
-        ``dt == 0`` changes nothing (the target is checked, not taken).
+    def retarget(self, new_target: Any) -> None:
+        """Follow ``new_target`` from now on; value and velocity are kept (the far phase of
+        a ``max_speed`` is aimed now, from the current value, as an update's new target is).
         """
+        self._take(vals.check("new_target", new_target, self._kind, self._x), "new_target")
+
+    def kick(self, impulse: Any) -> None:
+        """Add ``impulse`` to the velocity (``v ← v + impulse``): a shove, recoil, screen shake.
+
+        >>> sd = SmoothDamp(0.0, smooth_time=0.5, target=0.0)
+        >>> sd.kick(4.0)  # from rest on the target: x(t) = 4·t·e^{−4t} (ω = 4)
+        >>> round(sd.update(0.25), 12) == round(4 * 0.25 * 2.718281828459045**-1, 12)
+        True
+        """
+        self._v = vals.kicked(self._kind, self._v, impulse, self._x)
+
+    def snap(self, value: Any) -> None:
+        """Jump to ``value`` at rest (``x ← value, v ← 0``); the target is kept.
+
+        >>> sd = SmoothDamp(0.0, smooth_time=0.3, target=10.0)
+        >>> sd.update(0.2) != 0.0 and sd.velocity != 0.0
+        True
+        >>> sd.snap(10.0); (sd.value, sd.velocity, sd.update(1.0))
+        (10.0, 0.0, 10.0)
+        """
+        kind = self._kind
+        x = vals.check("value", value, kind, self._x)
+        far, u = self._aimed(self._g, x, "value", every=True)  # as for a new target
+        self._x, self._v, self._far, self._dir = x, vals.zero(kind, x), far, u
+
+    def _take(self, g: Any, name: str) -> None:
+        """Follow the held target ``g`` (aiming the far phase if it changed)."""
+        far, u = self._aimed(g, self._x, name)
+        self._g, self._far, self._dir, self._targeted = g, far, u, True
+
+    def _aimed(self, g: Any, x: Any, name: str, every: bool = False) -> tuple[Any, Any]:
+        """``_aim`` for a call that changes no value now (``retarget``, ``snap``, ``dt = 0``):
+        a direction that overflowed is refused here, naming ``name``, not at a later update."""
+        if self._limit == _INF:
+            return self._far, self._dir
+        far, u = self._aim(g, x, self._far, self._dir, every)
+        if u is not None and not vals.finite(self._kind, u):
+            raise ValueError(
+                f"{name}: the distance between value and target lies past the float range "
+                f"(±{vals.MAX!r}), so max_speed has no direction to aim along; nothing was "
+                "changed"
+            )
+        return far, u
+
+    def update(self, dt: float, target: Any = None) -> Any:
+        """Advance ``dt`` seconds toward ``target`` (the held target if ``None``) and return
+        the new value.
+
+        ``dt == 0`` changes the value and velocity in nothing (the target is taken).
+        """
+        if target is None:
+            if not self._targeted:
+                raise vals.no_target(
+                    "SmoothDamp", ", retarget(target), or SmoothDamp(..., target=)"
+                )
+            target = self._g  # the held form: checking it again gives it back
         if (
             type(dt) is float
             and type(target) is float
@@ -140,7 +221,7 @@ class SmoothDamp:
             x = target + y * e + c2 * es
             v = v * e - w * c2 * es
             if -1e309 < x + v < 1e309:  # (an overflowed product: the general path below)
-                self._x, self._v, self._g = x, v, target
+                self._x, self._v, self._g, self._targeted = x, v, target, True
                 return x
         return self._update(vals.check_dt(dt), target)
 
@@ -150,28 +231,31 @@ class SmoothDamp:
         kind = self._kind
         g = vals.check("target", target, kind, self._x)
         if dt == 0.0:  # exactly nothing: g + (x − g) need not round back to x
+            self._take(g, "target")
             return vals.export(kind, self._x, self._as_list)
         far, u = self._far, self._dir
         if self._limit < _INF:
-            far, u = self._aim(g, far, u)
+            far, u = self._aim(g, self._x, far, u)
         advance = self._advance_rows if kind == vals.ARR else self._advance_one
         with np.errstate(over="ignore", invalid="ignore"):  # checked just below
             x, v, far = advance(dt, g, far, u)
         if not (vals.finite(kind, x) and vals.finite(kind, v)):
             raise vals.refuse_overflow(dt, target)
         self._x, self._v, self._g, self._far, self._dir = x, v, g, far, u
+        self._targeted = True
         return vals.export(kind, x, self._as_list)
 
-    def _aim(self, g: Any, far: Any, u: Any) -> tuple[Any, Any]:
-        """Re-enter the far phase if the target changed and lies farther than ``D``."""
-        kind, x = self._kind, self._x
+    def _aim(self, g: Any, x: Any, far: Any, u: Any, every: bool = False) -> tuple[Any, Any]:
+        """Re-enter the far phase from ``x`` where the target changed (everywhere with
+        ``every``: the value jumped) and lies farther than ``D``."""
+        kind = self._kind
         if kind != vals.ARR:  # one vector: plain Python, no numpy on the scalar path
-            if vals.same(kind, g, self._g):
+            if not every and vals.same(kind, g, self._g):
                 return far, u
             d = vals.sub(kind, g, x)
             dist = vals.norm(kind, d)
             return (True, vals.scale(kind, 1.0 / dist, d)) if dist > self._limit else (False, None)
-        changed = ~vals.same(kind, g, self._g)
+        changed = np.ones_like(far) if every else ~vals.same(kind, g, self._g)
         if not changed.any():
             return far, u
         d = g - x

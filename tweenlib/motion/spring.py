@@ -12,6 +12,11 @@ from rest, covers half the gap in ``half_life``: from rest ``y(t) = y0·(1 + ωt
 so ``(1 + ωh)·e^{−ωh} = 1/2``, whose root is ``ωh = −1 − W₋₁(−1/(2e))`` (Lambert W, lower
 branch) ``= 1.6783469900166608…`` (solved once by Newton's method to full double precision;
 the tests check it against ``scipy.special.lambertw``).
+
+Between updates the state can be set: ``velocity = v``, ``kick(impulse)`` (``v ← v +
+impulse``: recoil, screen shake about a rest position) and ``snap(value)`` (``x ← value,
+v ← 0``; the target is kept). Each is a new initial condition of the same exact solution,
+e.g. critically damped ``y(t) = (y0 + (v0 + ω·y0)·t)·e^{−ωt}`` for ``y = x − g``.
 """
 
 from __future__ import annotations
@@ -105,8 +110,13 @@ class Spring:
 
     @property
     def velocity(self) -> Any:
-        """The current velocity ``dx/dt`` (same kind as the value)."""
+        """The current velocity ``dx/dt`` (same kind as the value); settable to any finite
+        value of that kind and shape (an array takes one velocity for every row)."""
         return vals.export(self._kind, self._v, self._as_list)
+
+    @velocity.setter
+    def velocity(self, velocity: Any) -> None:
+        self._v = vals.check("velocity", velocity, self._kind, self._x)
 
     @property
     def target(self) -> Any:
@@ -134,50 +144,71 @@ class Spring:
         """Pull toward ``new_target`` from now on; value and velocity are kept."""
         self._g = vals.check("new_target", new_target, self._kind, self._x)
 
-    def update(self, dt: float) -> Any:
-        """Advance by ``dt`` seconds along the exact solution and return the value.
+    def kick(self, impulse: Any) -> None:
+        """Add ``impulse`` to the velocity (``v ← v + impulse``): recoil, a hit, screen shake.
 
-        ``dt == 0`` changes nothing.
+        >>> shake = Spring(0.0, 0.0, stiffness=400.0, damping=40.0)  # ω = 20, critical
+        >>> shake.kick(10.0)  # y(t) = 10·t·e^{−20t}
+        >>> round(shake.update(0.05), 12) == round(0.5 * 2.718281828459045**-1, 12)
+        True
+        """
+        self._v = vals.kicked(self._kind, self._v, impulse, self._x)
+
+    def snap(self, value: Any) -> None:
+        """Jump to ``value`` at rest (``x ← value, v ← 0``); the target is kept.
+
+        >>> s = Spring.critical(0.0, 10.0, half_life=0.25)
+        >>> s.update(0.1) > 0.0 and s.velocity > 0.0
+        True
+        >>> s.snap(0.0); round(s.update(0.25), 12)  # from rest again: half way
+        5.0
+        """
+        kind = self._kind
+        x = vals.check("value", value, kind, self._x)
+        self._x, self._v = x, vals.zero(kind, x)
+
+    def update(self, dt: float, target: Any = None) -> Any:
+        """Pull toward ``target`` (kept for later; the current target if ``None``), advance
+        ``dt`` seconds along the exact solution and return the value.
+
+        ``dt == 0`` changes the value and velocity in nothing (a target is taken).
         """
         if self._kind == vals.NUM and type(dt) is float and 0.0 < dt < 1e309:
-            a11, a12, a21, a22 = self._flow(dt)  # the scalar path, inlined
-            y, v = self._x - self._g, self._v
-            x = self._g + a11 * y + a12 * v
-            v = a21 * y + a22 * v
-            if -1e309 < x + v < 1e309:  # (an overflowed product: the general path below)
-                self._x, self._v = x, v
-                return x
+            if target is None:  # the scalar path, inlined
+                g = self._g
+            elif type(target) is float and -1e309 < target < 1e309:
+                g = target
+            else:
+                g = None  # not a finite float: the general path checks it
+            if g is not None:
+                a11, a12, a21, a22 = self._flow(dt)
+                y, v = self._x - g, self._v
+                x = g + a11 * y + a12 * v
+                v = a21 * y + a22 * v
+                if -1e309 < x + v < 1e309:  # (an overflowed product: the general path below)
+                    self._x, self._v, self._g = x, v, g
+                    return x
         dt = vals.check_dt(dt)
-        if dt == 0.0:  # exactly nothing: g + (x − g) need not round back to x
-            return vals.export(self._kind, self._x, self._as_list)
         kind = self._kind
+        g = self._g if target is None else vals.check("target", target, kind, self._x)
+        if dt == 0.0:  # exactly nothing: g + (x − g) need not round back to x
+            self._g = g
+            return vals.export(kind, self._x, self._as_list)
         with np.errstate(over="ignore", invalid="ignore"):  # checked just below
-            x, v = vals.flow_step(kind, self._flow(dt), self._x, self._v, self._g)
+            x, v = vals.flow_step(kind, self._flow(dt), self._x, self._v, g)
         if not (vals.finite(kind, x) and vals.finite(kind, v)):
-            raise vals.refuse_overflow(dt, self.target)
-        self._x, self._v = x, v
+            raise vals.refuse_overflow(dt, vals.export(kind, g, self._as_list))
+        self._x, self._v, self._g = x, v, g
         return vals.export(kind, x, self._as_list)
+
+    #: The ``Motion`` step: ``update(dt, target)``.
+    step = update
 
     def _flow(self, dt: float) -> Coefficients:
         """The flow over ``dt``, kept for the next call: games mostly repeat one frame time."""
         if dt != self._last[0]:
             self._last = (dt, flow(*self._coef, dt))
         return self._last[1]
-
-    def step(self, dt: float, target: Any) -> Any:
-        """The ``Motion`` step: pull toward ``target`` (velocity kept) and advance ``dt``."""
-        if (
-            self._kind == vals.NUM
-            and type(dt) is float
-            and type(target) is float
-            and 0.0 <= dt < 1e309
-            and -1e309 < target < 1e309
-        ):  # both already valid: nothing can fail after the target is taken
-            self._g = target
-            return self.update(dt)
-        dt = vals.check_dt(dt)
-        self._g = vals.check("target", target, self._kind, self._x)
-        return self.update(dt)
 
     def at_rest(self, tolerance: float) -> bool:
         """Whether ``|value − target| <= tolerance`` and ``|velocity| <= tolerance``.
