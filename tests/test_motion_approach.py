@@ -179,3 +179,61 @@ def test_approach_stepper_float_colour_is_split_invariant_in_rgb(parts: list[flo
     for dt in parts:
         pieces.step(dt, (0.0, 250.0, 90.0))
     assert pieces.value == pytest.approx(whole.value, abs=1e-9)
+
+
+@given(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3), st.floats(-1e3, 1e3), st.floats(0.0, 2.0))
+def test_update_without_a_target_follows_the_held_one(
+    x0: float, g: float, x1: float, t: float
+) -> None:
+    """update(dt) uses target= or the last step's target; after snap(x1) the gap from x1
+    halves every half-life: g + (x1 − g)·2^(−t/h)."""
+    built = Approach(x0, half_life=0.4, target=g)
+    stepped = Approach(x0, half_life=0.4)
+    assert built.update(0.3) == stepped.update(0.3, g) and built.target == g
+    for a in (built, stepped):
+        a.snap(x1)
+        assert (a.value, a.target) == (x1, g)
+        assert a.update(t) == pytest.approx(g + (x1 - g) * 2.0 ** (-t / 0.4), abs=1e-12 * 1e3)
+    assert built.value == stepped.value
+
+
+def test_update_without_any_target_is_refused() -> None:
+    """An Approach never given a target refuses update(dt), naming target; nothing changes."""
+    a = Approach((1.0, 2.0), half_life=0.5)
+    with pytest.raises(TypeError, match=r"this Approach was never given one .*got target=None"):
+        a.update(0.1)
+    assert (a.value, a.target) == ((1.0, 2.0), (1.0, 2.0))
+
+
+@pytest.mark.parametrize(
+    ("value", "bad", "error", "match"),
+    [
+        ((0.0, 0.0), (1.0, math.nan), ValueError, r"value\[1\] must be finite, got nan"),
+        ((0.0, 0.0), (1.0,), ValueError, r"value must have 2 components"),
+        ([0.0, 0.0], 3.0, TypeError, r"value must be the same kind"),
+        (np.zeros((2, 2)), np.zeros(3), ValueError, r"value must have shape \(2, 2\)"),
+        (5.0, "5", TypeError, r"value must be a number or a vector, got '5'"),
+    ],
+)
+def test_bad_snap_is_refused_and_changes_nothing(
+    value: Any, bad: Any, error: type[Exception], match: str
+) -> None:
+    """snap refuses a value not like the motion's, naming value; nothing changes."""
+    a = Approach(value, half_life=0.5)
+    before = a.value
+    with pytest.raises(error, match=match):
+        a.snap(bad)
+    np.testing.assert_array_equal(a.value, before)
+
+
+def test_snap_keeps_the_value_kind_and_colours() -> None:
+    """A list stays a list, an array an array; a colour snaps by any colour notation."""
+    li = Approach([0.0, 0.0], half_life=0.5, target=[4.0, 4.0])
+    li.snap((2.0, 2.0))
+    assert li.value == [2.0, 2.0] and li.update(0.5) == [3.0, 3.0]
+    rows = Approach(np.zeros((3, 1)), half_life=0.5)
+    rows.snap(2.0)  # one value for every row
+    np.testing.assert_array_equal(rows.value, np.full((3, 1), 2.0))
+    hexes = Approach("#000000", half_life=0.25, space="rgb", target="#ffffff")
+    hexes.snap("#ff0000")
+    assert hexes.value == "#ff0000" and hexes.update(100.0) == "#ffffff"

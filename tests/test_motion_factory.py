@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from tweenlib.motion import (
     METHODS,
     Approach,
+    Inertial,
     Motion,
     MoveToward,
     SmoothDamp,
@@ -119,3 +120,64 @@ def test_a_huge_dt_lands_on_the_target(method: str) -> None:
     m.step(1 / 60, 1e6)
     out = m.step(1e300, 5.0)
     assert out == pytest.approx(5.0, abs=1e-9) and math.isfinite(m.velocity)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_method_has_one_update_signature(method: str) -> None:
+    """update(dt, target) is step(dt, target); update(dt) then goes on toward that target."""
+    a = make_motion(method, (0.0, 0.0), **PARAMS[method])
+    b = make_motion(method, (0.0, 0.0), **PARAMS[method])
+    assert a.update(0.1, (3.0, 4.0)) == b.step(0.1, (3.0, 4.0))
+    assert a.update(0.2) == b.step(0.2, (3.0, 4.0))
+    assert (a.value, a.velocity) == (b.value, b.velocity)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_method_snaps(method: str) -> None:
+    """snap(value) puts the value there and keeps the target; nothing moves it at dt = 0."""
+    m = make_motion(method, 0.0, **PARAMS[method])
+    m.step(0.3, 5.0)
+    m.snap(-2.0)
+    assert m.value == -2.0 and m.step(0.0, 5.0) == -2.0
+    if method in ("smooth_damp", "spring", "move_toward"):  # velocity is state: zeroed
+        assert m.velocity == 0.0
+
+
+def test_spring_half_life_takes_a_velocity() -> None:
+    """method="spring" with half_life= builds Spring.critical, velocity= included."""
+    m = make_motion("spring", 1.0, half_life=0.25, velocity=3.0)
+    ref = Spring.critical(1.0, 1.0, half_life=0.25, velocity=3.0)
+    assert (m.step(0.2, 1.0), m.velocity) == (ref.update(0.2), ref.velocity)
+
+
+@pytest.mark.parametrize(
+    ("method", "params", "match"),
+    [
+        ("spring", {}, r"needs parameter\(s\) \['stiffness', 'damping'\], got \[\]; method "
+         r"'spring' takes stiffness=, damping= \[mass=, velocity=\], or half_life= \[velocity="
+         r"\] \(critically damped, as Spring.critical\); the other methods: approach\("
+         r"half_life= \[space=, hue=\]\), move_toward\(max_delta_per_second=\), smooth_damp\("
+         r"smooth_time= \[max_speed=, velocity=\]\)"),
+        ("spring", {"half_life": 0.2, "stiffness": 9.0}, r"not both; got half_life=0.2 and "
+         r"\['stiffness'\]; method 'spring' takes stiffness=, damping= .* or half_life="),
+        ("smooth_damp", {"half_life": 0.2}, r"unknown parameter 'half_life' for method "
+         r"'smooth_damp' \(a parameter of 'approach' and 'spring'\); method 'smooth_damp' "
+         r"takes smooth_time= \[max_speed=, velocity=\]; the other methods: approach"),
+        ("move_toward", {"speed": 2.0}, r"unknown parameter 'speed' for method 'move_toward'; "
+         r"method 'move_toward' takes max_delta_per_second=; the other methods: approach\("),
+        ("teleport", {}, r"choose from \[.*\]: approach\(half_life= \[space=, hue=\]\), "
+         r"move_toward\(max_delta_per_second=\), smooth_damp\(.*\), spring\(stiffness="),
+    ],
+)  # fmt: skip
+def test_parameter_errors_say_what_each_method_takes(
+    method: str, params: dict[str, Any], match: str
+) -> None:
+    """A missing, clashing or unknown parameter lists the parameters of every method."""
+    with pytest.raises(ValueError, match=match):
+        make_motion(method, 0.0, **params)
+
+
+def test_the_inertial_ones_are_the_second_order_motions() -> None:
+    """SmoothDamp and Spring hold a velocity (settable, kick); Approach and MoveToward do not."""
+    inertial = {m for m in METHODS if isinstance(make_motion(m, 0.0, **PARAMS[m]), Inertial)}
+    assert inertial == {"smooth_damp", "spring"}

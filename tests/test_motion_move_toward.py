@@ -123,3 +123,41 @@ def test_failed_steps_leave_the_stepper_as_it_was() -> None:
     with pytest.raises(ValueError, match=r"target\[0\] must be finite"):
         m.step(0.1, (math.nan, 1.0))
     assert (m.value, m.velocity, m.target) == state
+
+
+def test_update_without_a_target_follows_the_held_one() -> None:
+    """update(dt) goes on toward target= or the last step's target; snap keeps the target."""
+    m = MoveToward((0.0, 0.0), max_delta_per_second=5.0, target=(30.0, 40.0))
+    assert m.update(1.0) == (3.0, 4.0) and m.target == (30.0, 40.0)
+    m.snap((30.0, 36.0))
+    assert (m.value, m.velocity) == ((30.0, 36.0), (0.0, 0.0))
+    assert m.update(1.0) == (30.0, 40.0) and m.velocity == (0.0, 4.0)
+    s = MoveToward(0.0, max_delta_per_second=2.0)
+    assert s.update(1.0, -10.0) == -2.0 and s.update(1.0) == -4.0
+
+
+def test_update_without_any_target_is_refused() -> None:
+    """A MoveToward never given a target refuses update(dt), naming target; nothing changes."""
+    m = MoveToward(1.0, max_delta_per_second=1.0)
+    with pytest.raises(TypeError, match=r"this MoveToward was never given one .*target=None"):
+        m.update(0.1)
+    assert (m.value, m.velocity, m.target) == (1.0, 0.0, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("bad", "error", "match"),
+    [
+        ((1.0, math.inf), ValueError, r"value\[1\] must be finite, got inf"),
+        (1.0, TypeError, r"value must be the same kind"),
+    ],
+)
+def test_bad_snap_is_refused_and_changes_nothing(
+    bad: Any, error: type[Exception], match: str
+) -> None:
+    """snap refuses a value not like the motion's, naming value; nothing changes."""
+    m = MoveToward((0.0, 0.0), max_delta_per_second=1.0)
+    m.update(0.5, (1.0, 0.0))
+    state = (m.value, m.velocity, m.target)
+    with pytest.raises(error, match=match):
+        m.snap(bad)
+    assert (m.value, m.velocity, m.target) == state

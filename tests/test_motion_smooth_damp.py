@@ -306,3 +306,158 @@ def test_vector_objects_and_tuples_mix() -> None:
     assert tuple(v) == pytest.approx(t, abs=1e-12)
     with pytest.raises(ValueError, match=r"target must have 2 components"):
         SmoothDamp(pygame.Vector2(0, 0), 0.3).update(0.5, (1.0, 2.0, 3.0))
+
+
+# -- the state between updates: target held, velocity, kick, snap -------------------------------
+
+
+def critical(w: float, y0: float, v0: float, t: float) -> tuple[float, float]:
+    """The textbook critically damped solution about the target: y = (y0 + (v0 + ω y0) t) e^{−ωt}
+    and its derivative v = (v0 − ω (v0 + ω y0) t) e^{−ωt}."""
+    c2 = v0 + w * y0
+    return (y0 + c2 * t) * math.exp(-w * t), (v0 - w * c2 * t) * math.exp(-w * t)
+
+
+@given(values, values, values, values, st.floats(0.001, 3.0), st.floats(0.05, 2.0))
+def test_kick_starts_the_critical_solution_with_that_velocity(
+    x0: float, g: float, v0: float, dv: float, t: float, smooth_time: float
+) -> None:
+    """After kick(dv) the value is g + (y0 + (v + ω y0) t) e^{−ωt} with v = v0 + dv."""
+    sd = SmoothDamp(x0, smooth_time, velocity=v0, target=g)
+    sd.kick(dv)
+    assert sd.velocity == v0 + dv
+    y, v = critical(2.0 / smooth_time, x0 - g, v0 + dv, t)
+    scale = max(1.0, abs(x0), abs(g), abs(v0), abs(dv))
+    assert sd.update(t) == pytest.approx(g + y, abs=1e-12 * scale)
+    assert sd.velocity == pytest.approx(v, abs=1e-12 * scale / smooth_time)
+
+
+@given(values, values, values, st.floats(0.001, 3.0))
+def test_snap_restarts_from_rest_where_it_was_put(
+    x1: float, g: float, v0: float, t: float
+) -> None:
+    """snap(x1) mid-flight: zero velocity there, then (y1 + ω y1 t) e^{−ωt} about the target."""
+    sd = SmoothDamp(0.0, 0.4, velocity=v0)
+    sd.update(0.3, g)
+    sd.snap(x1)
+    assert (sd.value, sd.velocity, sd.target) == (x1, 0.0, g)
+    y, v = critical(5.0, x1 - g, 0.0, t)
+    scale = max(1.0, abs(x1), abs(g))
+    assert sd.update(t) == pytest.approx(g + y, abs=1e-12 * scale)
+    assert sd.velocity == pytest.approx(v, abs=1e-11 * scale)
+
+
+def test_set_velocity_is_the_constructor_velocity() -> None:
+    """velocity = v then updates gives the same bits as SmoothDamp(..., velocity=v)."""
+    a = SmoothDamp((1.0, 2.0), 0.3, max_speed=6.0, velocity=(4.0, -3.0))
+    b = SmoothDamp((1.0, 2.0), 0.3, max_speed=6.0)
+    b.velocity = [4.0, -3.0]
+    assert b.velocity == (4.0, -3.0)
+    assert run(a, [0.1, 0.7, 0.05], (9.0, 9.0)) == run(b, [0.1, 0.7, 0.05], (9.0, 9.0))
+
+
+@given(splits, values, values, st.floats(-50.0, 50.0), values, st.floats(0.5, 50.0))
+def test_splits_agree_after_snap_and_kick(
+    parts: list[float], x0: float, g: float, dv: float, x1: float, top: float
+) -> None:
+    """snap and kick are new initial conditions: splits after them still agree (max_speed too)."""
+    whole = SmoothDamp(x0, 0.3, max_speed=top, target=g)
+    pieces = SmoothDamp(x0, 0.3, max_speed=top, target=g)
+    for sd in (whole, pieces):
+        sd.update(0.2)
+        sd.snap(x1)
+        sd.kick(dv)
+    whole.update(4.0 * math.fsum(parts))
+    for dt in parts:
+        pieces.update(4.0 * dt)
+    scale = max(1.0, abs(x0), abs(g), abs(x1), abs(dv))
+    assert pieces.value == pytest.approx(whole.value, abs=1e-12 * scale)
+    assert pieces.velocity == pytest.approx(whole.velocity, abs=1e-11 * scale)
+
+
+@pytest.mark.parametrize("top", [math.inf, 7.0])
+def test_held_target_is_the_target_given_every_way(top: float) -> None:
+    """update(dt) follows the target from target=, retarget, update(0, g) or the last update,
+    the same bits as update(dt, g)."""
+    ref = SmoothDamp(0.0, 0.3, max_speed=top)
+    expected = [ref.update(0.25, 40.0), ref.update(0.5, 40.0)]
+    built = SmoothDamp(0.0, 0.3, max_speed=top, target=40.0)
+    retargeted = SmoothDamp(0.0, 0.3, max_speed=top)
+    retargeted.retarget(40.0)
+    zero_step = SmoothDamp(0.0, 0.3, max_speed=top)
+    assert zero_step.update(0.0, 40.0) == 0.0 and zero_step.target == 40.0
+    for sd in (built, retargeted, zero_step):
+        assert [sd.update(0.25), sd.update(0.5)] == expected
+    last = SmoothDamp(0.0, 0.3, max_speed=top)
+    assert [last.update(0.25, 40.0), last.update(0.5)] == expected
+
+
+def test_update_without_any_target_is_refused() -> None:
+    """A SmoothDamp never given a target refuses update(dt), naming target; nothing changes."""
+    sd = SmoothDamp(2.0, 0.3, velocity=1.0)
+    with pytest.raises(TypeError, match=r"update\(dt\) needs a target: this SmoothDamp was never"):
+        sd.update(0.1)
+    assert (sd.value, sd.velocity, sd.target) == (2.0, 1.0, 2.0)
+    sd.snap(3.0)  # a jump is not a target
+    with pytest.raises(TypeError, match=r"got target=None"):
+        sd.update(0.1)
+
+
+def test_snap_far_from_the_target_keeps_the_speed_limit() -> None:
+    """A jump re-aims max_speed's far phase: from rest the speed stays below max_speed."""
+    sd = SmoothDamp(0.0, 0.3, max_speed=5.0, target=0.0)
+    sd.update(1.0)
+    sd.snap(100.0)
+    speeds = []
+    for _ in range(1500):  # 100 at 5 per second: 20 s, then the near phase
+        sd.update(1 / 60)
+        speeds.append(abs(sd.velocity))
+    assert 4.99 < max(speeds) <= 5.0 * (1 + 1e-12)
+    assert sd.value == pytest.approx(0.0, abs=1e-3)
+
+
+def test_kick_rows_and_vectors() -> None:
+    """Arrays take one impulse per row or one for all rows; a Vector2 takes a tuple."""
+    sd = SmoothDamp(np.zeros((3, 2)), 0.3, target=np.zeros((3, 2)))
+    sd.kick((1.0, 2.0))
+    sd.kick(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]))
+    np.testing.assert_array_equal(sd.velocity, [[1.0, 2.0], [2.0, 2.0], [1.0, 3.0]])
+    y, _ = critical(2.0 / 0.3, 0.0, 2.0, 0.4)
+    assert sd.update(0.4)[1, 0] == pytest.approx(y, abs=1e-14)
+    pygame = pytest.importorskip("pygame")
+    vec = SmoothDamp(pygame.Vector2(0, 0), 0.3)
+    vec.kick((3.0, 4.0))
+    assert isinstance(vec.velocity, pygame.Vector2) and tuple(vec.velocity) == (3.0, 4.0)
+
+
+@pytest.mark.parametrize(
+    ("change", "error", "match"),
+    [
+        (lambda sd: setattr(sd, "velocity", (1.0, math.nan)), ValueError,
+         r"velocity\[1\] must be finite, got nan"),
+        (lambda sd: setattr(sd, "velocity", (1.0,)), ValueError,
+         r"velocity must have 2 components, got \(1.0,\)"),
+        (lambda sd: setattr(sd, "velocity", 3.0), TypeError, r"velocity must be the same kind"),
+        (lambda sd: sd.kick("up"), TypeError, r"impulse must be a number or a vector, got 'up'"),
+        (lambda sd: sd.kick((math.inf, 0.0)), ValueError, r"impulse\[0\] must be finite, got inf"),
+        (lambda sd: sd.kick((1.7e308, 0.0)), ValueError,
+         r"kick\(impulse=\(1.7e\+308, 0.0\)\) would carry the velocity past the float range"),
+        (lambda sd: sd.snap((0.0, math.nan)), ValueError, r"value\[1\] must be finite, got nan"),
+        (lambda sd: sd.snap((-1.7e308, 0.0)), ValueError,
+         r"value: the distance between value and target lies past the float range"),
+        (lambda sd: sd.retarget((1.0, 2.0, 3.0)), ValueError, r"new_target must have 2 comp"),
+        (lambda sd: sd.retarget((-1.7e308, 0.0)), ValueError, r"new_target: the distance"),
+    ],
+)  # fmt: skip
+def test_bad_state_changes_are_refused_and_change_nothing(
+    change: Any, error: type[Exception], match: str
+) -> None:
+    """velocity =, kick, snap and retarget refuse bad input naming it, and change nothing."""
+    sd = SmoothDamp((1e308, 0.0), 0.3, max_speed=2.0, velocity=(1e308, 1.0), target=(1.7e308, 0.0))
+    state = (sd.value, sd.velocity, sd.target)
+    with pytest.raises(error, match=match):
+        change(sd)
+    assert (sd.value, sd.velocity, sd.target) == state
+    sd.update(0.01)
+    ref = SmoothDamp((1e308, 0.0), 0.3, max_speed=2.0, velocity=(1e308, 1.0))
+    assert sd.value == ref.update(0.01, (1.7e308, 0.0))

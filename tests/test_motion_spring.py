@@ -264,3 +264,159 @@ def test_bad_target_leaves_the_spring_as_it_was() -> None:
     with pytest.raises(ValueError, match=r"target must have 2 components"):
         s.step(0.1, (1.0, 2.0, 3.0))
     assert s.target == (1.0, 1.0) and s.value == (0.0, 0.0)
+
+
+# -- the state between updates: velocity, kick, snap, the target in update -----------------------
+
+
+def textbook(k: float, c: float, m: float, y0: float, v0: float, t: float) -> tuple[float, float]:
+    """y(t), y'(t) of m·y'' + c·y' + k·y = 0 from y0, v0, in the textbook forms: under-damped
+    e^{−αt}(y0 cos ωd·t + (v0 + α y0)/ωd · sin ωd·t), critical (y0 + (v0 + α y0) t) e^{−αt},
+    over-damped A e^{r1·t} + B e^{r2·t} with r = −α ± β, A + B = y0, r1·A + r2·B = v0."""
+    a, w0_sq = c / (2.0 * m), k / m
+    disc = a * a - w0_sq
+    e = math.exp(-a * t)
+    if disc < 0.0:
+        wd = math.sqrt(-disc)
+        cs, sn = math.cos(wd * t), math.sin(wd * t)
+        return (
+            e * (y0 * cs + (v0 + a * y0) / wd * sn),
+            e * (v0 * cs - (a * v0 + w0_sq * y0) / wd * sn),
+        )
+    if disc == 0.0:
+        c2 = v0 + a * y0
+        return (y0 + c2 * t) * e, (v0 - a * c2 * t) * e
+    b = math.sqrt(disc)
+    r1, r2 = -a + b, -a - b
+    big_a = (v0 - r2 * y0) / (r1 - r2)
+    big_b = y0 - big_a
+    e1, e2 = math.exp(r1 * t), math.exp(r2 * t)
+    return big_a * e1 + big_b * e2, big_a * r1 * e1 + big_b * r2 * e2
+
+
+@pytest.mark.parametrize("regime", ["under", "critical", "over"])
+@given(values, values, values, st.floats(-1e3, 1e3), st.floats(0.001, 2.0))
+def test_kick_starts_the_damped_solution_with_that_velocity(
+    regime: str, x0: float, g: float, v0: float, dv: float, t: float
+) -> None:
+    """After kick(dv) the spring follows the textbook solution from v0 + dv about the target."""
+    k, c, m = REGIMES[regime]
+    s = Spring(x0, g, k, c, m, velocity=v0)
+    s.kick(dv)
+    assert s.velocity == v0 + dv
+    y, v = textbook(k, c, m, x0 - g, v0 + dv, t)
+    scale = max(1.0, abs(x0), abs(g), abs(v0), abs(dv))
+    assert s.update(t) == pytest.approx(g + y, abs=1e-12 * scale)
+    assert s.velocity == pytest.approx(v, abs=1e-11 * scale * math.sqrt(k))
+
+
+@given(values, values, st.floats(0.001, 2.0))
+def test_screen_shake_kick_from_rest_on_the_target(dv: float, rest: float, t: float) -> None:
+    """A critical spring at rest on its target, kicked by dv: x(t) = g + dv·t·e^{−ωt}."""
+    s = Spring.critical(rest, rest, half_life=0.1)
+    w = CRITICAL_HALF_LIFE_OMEGA / 0.1
+    s.kick(dv)
+    assert s.update(t) == pytest.approx(
+        rest + dv * t * math.exp(-w * t), abs=1e-12 * max(1.0, abs(dv), abs(rest))
+    )
+
+
+@pytest.mark.parametrize("regime", ["under", "critical", "over"])
+@given(values, values, st.floats(0.001, 2.0))
+def test_snap_restarts_from_rest_where_it_was_put(
+    regime: str, x1: float, g: float, t: float
+) -> None:
+    """snap(x1) mid-flight: zero velocity, then the textbook solution from (x1 − g, 0)."""
+    k, c, m = REGIMES[regime]
+    s = Spring(0.0, g, k, c, m, velocity=30.0)
+    s.update(0.2)
+    s.snap(x1)
+    assert (s.value, s.velocity, s.target) == (x1, 0.0, g)
+    y, v = textbook(k, c, m, x1 - g, 0.0, t)
+    scale = max(1.0, abs(x1), abs(g))
+    assert s.update(t) == pytest.approx(g + y, abs=1e-12 * scale)
+    assert s.velocity == pytest.approx(v, abs=1e-11 * scale * math.sqrt(k))
+
+
+@pytest.mark.parametrize("regime", sorted(REGIMES))
+@given(splits, values, values, values, st.floats(-1e3, 1e3))
+def test_splits_agree_after_snap_and_kick(
+    regime: str, parts: list[float], x0: float, g: float, x1: float, dv: float
+) -> None:
+    """snap and kick are new initial conditions: any split after them agrees with one update."""
+    k, c, m = REGIMES[regime]
+    whole, pieces = Spring(x0, g, k, c, m), Spring(x0, g, k, c, m)
+    for s in (whole, pieces):
+        s.update(0.1)
+        s.snap(x1)
+        s.kick(dv)
+    whole.update(math.fsum(parts))
+    for dt in parts:
+        pieces.update(dt)
+    scale = max(1.0, abs(x0), abs(g), abs(x1), abs(dv))
+    assert pieces.value == pytest.approx(whole.value, abs=1e-12 * scale)
+    assert pieces.velocity == pytest.approx(whole.velocity, abs=1e-11 * scale * math.sqrt(k))
+
+
+def test_set_velocity_is_the_constructor_velocity() -> None:
+    """velocity = v then updates gives the same bits as Spring(..., velocity=v)."""
+    a = Spring((1.0, 2.0), (0.0, 0.0), *REGIMES["under"], velocity=(4.0, -3.0))
+    b = Spring((1.0, 2.0), (0.0, 0.0), *REGIMES["under"])
+    b.velocity = (4.0, -3.0)
+    assert [a.update(dt) for dt in (0.1, 0.3)] == [b.update(dt) for dt in (0.1, 0.3)]
+
+
+def test_update_with_a_target_is_retarget_then_update() -> None:
+    """update(dt, g) pulls toward g from then on; update(dt) keeps pulling there."""
+    a, b = Spring(0.0, 1.0, 30.0, 3.0), Spring(0.0, 1.0, 30.0, 3.0)
+    b.retarget(4.0)
+    assert a.update(0.3, 4.0) == b.update(0.3) and a.target == 4.0
+    assert a.update(0.2) == b.update(0.2)
+    rows = Spring(np.zeros((2, 1)), np.ones((2, 1)), 30.0, 3.0)
+    aimed = Spring(np.zeros((2, 1)), np.full((2, 1), 4.0), 30.0, 3.0)
+    np.testing.assert_array_equal(rows.update(0.3, 4.0), aimed.update(0.3))  # one for all rows
+    np.testing.assert_array_equal(rows.update(0.2), aimed.update(0.2))
+
+
+def test_kick_and_set_velocity_on_rows_and_vectors() -> None:
+    """Arrays take one impulse per row or one for all rows; a Vector2 takes a tuple."""
+    s = Spring(np.zeros((3, 2)), np.zeros((3, 2)), *REGIMES["critical"])
+    s.kick((1.0, 2.0))
+    s.kick(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]))
+    np.testing.assert_array_equal(s.velocity, [[1.0, 2.0], [2.0, 2.0], [1.0, 3.0]])
+    y, _ = textbook(*REGIMES["critical"], 0.0, 2.0, 0.4)
+    assert s.update(0.4)[1, 0] == pytest.approx(y, abs=1e-14)
+    s.velocity = np.ones((3, 2))
+    np.testing.assert_array_equal(s.velocity, np.ones((3, 2)))
+    with pytest.raises(ValueError, match=r"velocity must have shape \(3, 2\).*got shape \(2, 2\)"):
+        s.velocity = np.ones((2, 2))
+    pygame = pytest.importorskip("pygame")
+    vec = Spring(pygame.Vector2(0, 0), (1.0, 1.0), 30.0, 3.0)
+    vec.kick((3.0, 4.0))
+    assert isinstance(vec.velocity, pygame.Vector2) and tuple(vec.velocity) == (3.0, 4.0)
+
+
+@pytest.mark.parametrize(
+    ("change", "error", "match"),
+    [
+        (lambda s: setattr(s, "velocity", math.nan), ValueError, r"velocity must be finite"),
+        (lambda s: setattr(s, "velocity", (1.0,)), TypeError, r"velocity must be the same kind"),
+        (lambda s: setattr(s, "velocity", None), TypeError, r"velocity must be a number or a"),
+        (lambda s: s.kick([1.0]), TypeError, r"impulse must be the same kind"),
+        (lambda s: s.kick(-1.0e308), ValueError,
+         r"kick\(impulse=-1e\+308\) would carry the velocity past the float range"),
+        (lambda s: s.snap(math.inf), ValueError, r"value must be finite, got inf"),
+        (lambda s: s.update(0.1, math.nan), ValueError, r"target must be finite, got nan"),
+        (lambda s: s.update(4.7, 1.7e308), ValueError,
+         r"step of dt=4.7 toward target=1.7e\+308 would carry the value"),
+    ],
+)  # fmt: skip
+def test_bad_state_changes_are_refused_and_change_nothing(
+    change: Any, error: type[Exception], match: str
+) -> None:
+    """velocity =, kick, snap and update(dt, target) refuse bad input by name; nothing changes."""
+    s = Spring(1.7e308, 0.0, 1.0, 0.0, velocity=-1e308)
+    state = (s.value, s.velocity, s.target)
+    with pytest.raises(error, match=match):
+        change(s)
+    assert (s.value, s.velocity, s.target) == state

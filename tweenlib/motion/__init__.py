@@ -8,13 +8,20 @@ The factory the tween engine calls (``Tweener.follow(..., method=...)``)::
         "smooth_damp"  smooth_time=  [max_speed=, velocity=]
         "spring"       stiffness=, damping=  [mass=, velocity=]   or   half_life=  [velocity=]
 
-Every stepper it returns follows the ``Motion`` protocol:
+Every stepper it returns follows the ``Motion`` protocol, one signature for all:
 
-- ``step(dt, target) -> value``: advance ``dt >= 0`` seconds toward ``target`` (the target
-  may change every frame); negative, NaN or infinite ``dt`` raises ``ValueError``;
+- ``update(dt, target=None) -> value``: advance ``dt >= 0`` seconds toward ``target`` (the
+  target may change every frame); ``None`` keeps the target the stepper holds (given when
+  it was built, by ``retarget`` or by an earlier update) and raises ``TypeError`` if it
+  never had one; negative, NaN or infinite ``dt`` raises ``ValueError``. ``step(dt,
+  target)`` is the same method;
 - ``value``, ``velocity`` (the same kind as the value);
-- ``arrived(tolerance) -> bool``: within ``tolerance`` of the last target (``SmoothDamp``
-  and ``Spring`` also need a speed below ``tolerance``, so a ringing spring has not arrived).
+- ``snap(value)``: jump to ``value``, the target kept (a second-order stepper stops there);
+- ``arrived(tolerance) -> bool``: within ``tolerance`` of the target (``SmoothDamp`` and
+  ``Spring`` also need a speed below ``tolerance``, so a ringing spring has not arrived).
+
+``SmoothDamp`` and ``Spring`` hold a velocity of their own (the ``Inertial`` protocol): it is
+settable (``velocity = v``) and ``kick(impulse)`` adds to it (recoil, screen shake).
 
 A call that raises leaves the stepper as it was. Unknown methods and unknown or missing
 parameters raise ``ValueError`` naming them (with the closest valid names).
@@ -42,7 +49,7 @@ numpy call; arrays take whole-array numpy; the two agree to 1e-12 (tested).
 from __future__ import annotations
 
 from tweenlib.motion.approach import Approach, approach, approach_angle
-from tweenlib.motion.factory import METHODS, Motion, make_motion
+from tweenlib.motion.factory import METHODS, Inertial, Motion, make_motion
 from tweenlib.motion.move_toward import MoveToward, move_toward, move_toward_angle
 from tweenlib.motion.smooth_damp import SmoothDamp
 from tweenlib.motion.spring import CRITICAL_HALF_LIFE_OMEGA, Spring
@@ -51,6 +58,7 @@ __all__ = [
     "CRITICAL_HALF_LIFE_OMEGA",
     "METHODS",
     "Approach",
+    "Inertial",
     "Motion",
     "MoveToward",
     "SmoothDamp",

@@ -30,11 +30,14 @@ from tweenlib.motion.spring import Spring
 class Motion(Protocol):
     """A value stepped toward a target, one frame at a time.
 
-    ``step(dt, target)`` advances ``dt >= 0`` seconds toward ``target`` (which may change
-    every call) and returns the new value; ``value`` and ``velocity`` read the state;
-    ``arrived(tolerance)`` says whether the value is within ``tolerance`` of the last target
-    (and, for ``SmoothDamp`` and ``Spring``, moving slower than ``tolerance``). A call that
-    raises leaves the motion as it was.
+    ``update(dt, target=None)`` advances ``dt >= 0`` seconds toward ``target`` (which may
+    change every call; ``None`` keeps the target the motion holds, and is refused with a
+    ``TypeError`` if it was never given one) and returns the new value; ``step(dt, target)``
+    is the same call with the target given. ``value`` and ``velocity`` read the state;
+    ``snap(value)`` jumps to ``value`` (keeping the target); ``arrived(tolerance)`` says
+    whether the value is within ``tolerance`` of the target (and, for ``SmoothDamp`` and
+    ``Spring``, moving slower than ``tolerance``). A call that raises leaves the motion as
+    it was.
     """
 
     @property
@@ -43,9 +46,30 @@ class Motion(Protocol):
     @property
     def velocity(self) -> Any: ...
 
+    def update(self, dt: float, target: Any = None, /) -> Any: ...
+
     def step(self, dt: float, target: Any, /) -> Any: ...
 
+    def snap(self, value: Any, /) -> None: ...
+
     def arrived(self, tolerance: float, /) -> bool: ...
+
+
+@runtime_checkable
+class Inertial(Motion, Protocol):
+    """A ``Motion`` whose velocity is state of its own (``SmoothDamp``, ``Spring``): it can be
+    set (``velocity = v``, finite, of the value's kind and shape) or pushed by
+    ``kick(impulse)`` (``v ← v + impulse``), and ``snap`` zeroes it. First-order motions
+    (``Approach``, ``MoveToward``) report a velocity that follows from where they are and
+    where they go, so they have neither."""
+
+    @property
+    def velocity(self) -> Any: ...
+
+    @velocity.setter
+    def velocity(self, velocity: Any) -> None: ...
+
+    def kick(self, impulse: Any, /) -> None: ...
 
 
 def _spring(value: Any, **p: Any) -> Motion:
