@@ -213,6 +213,7 @@ def test_update_without_any_target_is_refused() -> None:
         ([0.0, 0.0], 3.0, TypeError, r"value must be the same kind"),
         (np.zeros((2, 2)), np.zeros(3), ValueError, r"value must have shape \(2, 2\)"),
         (5.0, "5", TypeError, r"value must be a number or a vector, got '5'"),
+        ("#000000", 5, TypeError, r"value must be a pygame.Color, an \(r, g, b\[, a\]\) tuple"),
     ],
 )
 def test_bad_snap_is_refused_and_changes_nothing(

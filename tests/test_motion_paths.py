@@ -49,7 +49,27 @@ def _springs() -> Any:
     return out, s.step(0.1, (1.0, 1.0)), s.at_rest(0.1)
 
 
+def _state_changes() -> Any:
+    sd = SmoothDamp(0.0, 0.3, max_speed=5.0, target=10.0)
+    sd.kick(2.0)
+    sd.velocity = 1.0
+    sd.snap(-20.0)
+    sd.retarget(12.0)
+    s = Spring.critical((0.0, 1.0), (2.0, 3.0), 0.2)
+    s.kick((1.0, 1.0))
+    s.velocity = (0.5, 0.5)
+    s.snap((1.0, 1.0))
+    a = make_motion("approach", 0.0, half_life=0.2)
+    a.step(0.1, 1.0)
+    a.snap(0.5)
+    m = make_motion("move_toward", 0.0, max_delta_per_second=2.0)
+    m.step(0.1, 1.0)
+    m.snap(0.5)
+    return sd.update(0.1), s.update(0.1), s.update(0.1, (0.0, 0.0)), a.update(0.1), m.update(0.1)
+
+
 CASES: dict[str, Callable[[], Any]] = {
+    "held targets, kick, snap, velocity =": _state_changes,
     "approach": lambda: approach(0.0, 10.0, 0.1, 0.5),
     "approach int": lambda: approach(0, 10, 0.1, 0.5),
     "approach tuple": lambda: approach((0.0, 1.0), (2.0, 3.0), 0.1, 0.5),

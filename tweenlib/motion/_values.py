@@ -317,7 +317,10 @@ def kicked(kind: str, velocity: Any, impulse: Any, like: Any) -> Any:
     and shape (an array takes one impulse for every row); a sum past the float range is
     refused, naming ``impulse``."""
     dv = check("impulse", impulse, kind, like)
-    with np.errstate(over="ignore", invalid="ignore"):
+    if kind == ARR:
+        with np.errstate(over="ignore", invalid="ignore"):  # checked just below
+            out = velocity + dv
+    else:  # no numpy on the scalar path
         out = comb(kind, 1.0, velocity, 1.0, dv)  # 1·v + 1·dv: exactly v + dv
     if not finite(kind, out):
         raise ValueError(

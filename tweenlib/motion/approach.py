@@ -24,6 +24,7 @@ import numpy as np
 
 from tweenlib._validate import finite_array, non_negative, positive, real
 from tweenlib.interpolate import interpolate, lerp_color, parse_color, shortest_angle, to_hex
+from tweenlib.interpolate.color import read_color
 from tweenlib.motion import _values as vals
 
 _LN2 = math.log(2.0)
@@ -224,7 +225,7 @@ class Approach:
         7.0
         """
         if self._proto is not None:
-            self._x = parse_color(value)
+            self._x = read_color("value", value)[0]
             return
         x = self._x
         kind = _arith_kind(x)
@@ -255,7 +256,7 @@ class Approach:
             self._targeted = True
             return self.value
         step, _ = _keep(dt, self._h)
-        g = target if target is self._g else parse_color(target)
+        g = target if target is self._g else read_color("target", target)[0]
         if step > 0.0:
             self._x = lerp_color(self._x, g, -math.expm1(-step * _LN2 / self._h),
                                  space=self._space, hue=self._hue)  # fmt: skip
