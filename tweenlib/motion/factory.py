@@ -30,11 +30,14 @@ from tweenlib.motion.spring import Spring
 class Motion(Protocol):
     """A value stepped toward a target, one frame at a time.
 
-    ``step(dt, target)`` advances ``dt >= 0`` seconds toward ``target`` (which may change
-    every call) and returns the new value; ``value`` and ``velocity`` read the state;
-    ``arrived(tolerance)`` says whether the value is within ``tolerance`` of the last target
-    (and, for ``SmoothDamp`` and ``Spring``, moving slower than ``tolerance``). A call that
-    raises leaves the motion as it was.
+    ``update(dt, target=None)`` advances ``dt >= 0`` seconds toward ``target`` (which may
+    change every call; ``None`` keeps the target the motion holds, and is refused with a
+    ``TypeError`` if it was never given one) and returns the new value; ``step(dt, target)``
+    is the same call with the target given. ``value`` and ``velocity`` read the state;
+    ``snap(value)`` jumps to ``value`` (keeping the target); ``arrived(tolerance)`` says
+    whether the value is within ``tolerance`` of the target (and, for ``SmoothDamp`` and
+    ``Spring``, moving slower than ``tolerance``). A call that raises leaves the motion as
+    it was.
     """
 
     @property
@@ -43,9 +46,30 @@ class Motion(Protocol):
     @property
     def velocity(self) -> Any: ...
 
+    def update(self, dt: float, target: Any = None, /) -> Any: ...
+
     def step(self, dt: float, target: Any, /) -> Any: ...
 
+    def snap(self, value: Any, /) -> None: ...
+
     def arrived(self, tolerance: float, /) -> bool: ...
+
+
+@runtime_checkable
+class Inertial(Motion, Protocol):
+    """A ``Motion`` whose velocity is state of its own (``SmoothDamp``, ``Spring``): it can be
+    set (``velocity = v``, finite, of the value's kind and shape) or pushed by
+    ``kick(impulse)`` (``v ← v + impulse``), and ``snap`` zeroes it. First-order motions
+    (``Approach``, ``MoveToward``) report a velocity that follows from where they are and
+    where they go, so they have neither."""
+
+    @property
+    def velocity(self) -> Any: ...
+
+    @velocity.setter
+    def velocity(self, velocity: Any) -> None: ...
+
+    def kick(self, impulse: Any, /) -> None: ...
 
 
 def _spring(value: Any, **p: Any) -> Motion:
@@ -54,7 +78,7 @@ def _spring(value: Any, **p: Any) -> Motion:
         if clash:
             raise ValueError(
                 f"method 'spring' takes half_life or stiffness/damping/mass, not both; "
-                f"got half_life={p['half_life']!r} and {clash}"
+                f"got half_life={p['half_life']!r} and {clash}; {_takes('spring')}"
             )
         return Spring.critical(value, value, **p)
     _require("spring", p, ("stiffness", "damping"))
@@ -64,7 +88,10 @@ def _spring(value: Any, **p: Any) -> Motion:
 def _require(method: str, params: dict[str, Any], names: tuple[str, ...]) -> None:
     missing = [n for n in names if n not in params]
     if missing:
-        raise ValueError(f"method {method!r} needs parameter(s) {missing}, got {sorted(params)}")
+        raise ValueError(
+            f"method {method!r} needs parameter(s) {missing}, got {sorted(params)}; "
+            f"{_takes(method)}"
+        )
 
 
 #: method -> (builder, required parameters, all accepted parameters)
@@ -75,8 +102,23 @@ _METHODS: dict[str, tuple[Callable[..., Motion], tuple[str, ...], tuple[str, ...
     "spring": (_spring, (), ("stiffness", "damping", "mass", "half_life", "velocity")),
 }
 
+#: method -> its parameter forms as error messages show them (optional ones in brackets).
+_FORMS: dict[str, str] = {
+    "approach": "half_life= [space=, hue=]",
+    "move_toward": "max_delta_per_second=",
+    "smooth_damp": "smooth_time= [max_speed=, velocity=]",
+    "spring": "stiffness=, damping= [mass=, velocity=], or half_life= [velocity=] (critically "
+    "damped, as Spring.critical)",
+}
+
 #: The method names ``make_motion`` accepts.
 METHODS = tuple(_METHODS)
+
+
+def _takes(method: str) -> str:
+    """What ``method`` takes, and what the others take, for an error message."""
+    others = ", ".join(f"{m}({_FORMS[m]})" for m in METHODS if m != method)
+    return f"method {method!r} takes {_FORMS[method]}; the other methods: {others}"
 
 
 def make_motion(method: str, value: Any, **params: Any) -> Motion:
@@ -95,14 +137,17 @@ def make_motion(method: str, value: Any, **params: Any) -> Motion:
     if method not in _METHODS:
         close = suggest(method, METHODS, cutoff=0.6)
         hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ";"
-        raise ValueError(f"unknown method {method!r}{hint} choose from {list(METHODS)}")
+        forms = ", ".join(f"{m}({_FORMS[m]})" for m in METHODS)
+        raise ValueError(f"unknown method {method!r}{hint} choose from {list(METHODS)}: {forms}")
     build, required, accepted = _METHODS[method]
     for name in params:
         if name not in accepted:
             close = suggest(name, accepted, 2, cutoff=0.6)
             hint = f"; did you mean {' or '.join(map(repr, close))}?" if close else ";"
+            elsewhere = [m for m in METHODS if name in _METHODS[m][2]]
+            owners = f" (a parameter of {' and '.join(map(repr, elsewhere))})" if elsewhere else ""
             raise ValueError(
-                f"unknown parameter {name!r} for method {method!r}{hint} it takes {list(accepted)}"
+                f"unknown parameter {name!r} for method {method!r}{owners}{hint} {_takes(method)}"
             )
     _require(method, params, required)
     return build(value, **params)
