@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import decimal
 import itertools
 import math
 from typing import Any
@@ -19,6 +20,7 @@ from tweenlib.curves import (
     HermiteSpline,
     LinearBezier,
     QuadraticBezier,
+    arclength,
 )
 
 small = st.floats(min_value=-50.0, max_value=50.0, allow_nan=False)
@@ -56,8 +58,54 @@ def cusp_curve(t0: float) -> CubicHermite:
 
 
 def test_line_length_is_exact() -> None:
-    """A straight segment's length is its chord."""
-    assert LinearBezier((0, 0), (3, 4)).length == pytest.approx(5.0, rel=1e-15)
+    """A straight segment's length is its chord (to the last bit for small whole chords,
+    which the follower tests rely on, whatever the numpy release)."""
+    for k in (1.0, 3.0, 4.0, 8.0, 10.0):
+        assert LinearBezier((0.0, 0.0), (k, 0.0)).length == k
+        assert LinearBezier((0.0, 0.0), (3 * k, 4 * k)).length == 5 * k
+    for k in (0.1, 123.456, 1000.0, 1e9):
+        assert LinearBezier((0.0, 0.0), (3 * k, 4 * k)).length == pytest.approx(5 * k, rel=1e-15)
+
+
+def _exact_gauss_legendre(n: int) -> tuple[list[float], list[float]]:
+    """The n-point Gauss–Legendre rule on [0, 1], each node and weight rounded once: the
+    roots of P_n by Newton's method on the three-term recurrence in 60-digit decimals."""
+    ctx = decimal.Context(prec=60)
+
+    def p_and_slope(x: decimal.Decimal) -> tuple[decimal.Decimal, decimal.Decimal]:
+        p0, p1 = decimal.Decimal(1), x
+        for k in range(2, n + 1):
+            p0, p1 = p1, ctx.divide((2 * k - 1) * x * p1 - (k - 1) * p0, k)
+        return p1, ctx.divide(n * (x * p1 - p0), x * x - 1)
+
+    nodes, weights = [], []
+    with decimal.localcontext(ctx):
+        for i in range(n, 0, -1):  # cos decreases: the roots in increasing order
+            x = decimal.Decimal(math.cos(math.pi * (i - 0.25) / (n + 0.5)))
+            for _ in range(20):
+                p, dp = p_and_slope(x)
+                x -= p / dp
+            _, dp = p_and_slope(x)
+            nodes.append(float((x + 1) / 2))
+            weights.append(float(1 / ((1 - x * x) * dp * dp)))
+    return nodes, weights
+
+
+@pytest.mark.parametrize(
+    ("nodes", "weights"),
+    [(arclength.NODES, arclength.WEIGHTS), (arclength.PIECE_NODES, arclength.PIECE_WEIGHTS)],
+)
+def test_gauss_rules_are_the_exact_rules_rounded(nodes: Any, weights: Any) -> None:
+    """The quadrature rules are the exact Gauss–Legendre rules rounded once (leggauss is only
+    within a few ulps, and its ulps change with the numpy release), and integrate
+    polynomials up to degree 2n − 1 exactly."""
+    exact_nodes, exact_weights = _exact_gauss_legendre(len(nodes))
+    assert nodes.tolist() == exact_nodes and weights.tolist() == exact_weights
+    x, w = np.polynomial.legendre.leggauss(len(nodes))
+    np.testing.assert_allclose(nodes, (x + 1) / 2, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(weights, w / 2, rtol=0, atol=1e-15)
+    for degree in range(2 * len(nodes)):
+        assert math.fsum(weights * nodes**degree) == pytest.approx(1 / (degree + 1), rel=1e-14)
 
 
 def test_smooth_length_matches_quad() -> None:

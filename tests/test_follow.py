@@ -1334,4 +1334,4 @@ def test_scalar_kernels_equal_the_public_calls():
     assert scalar_kernels(OPEN) is None and scalar_kernels(Shifted(TRACK)) is None
     f = PathFollower(Shifted(TRACK), speed=10.0)
     f.update(1.0)
-    assert f.position == Shifted(TRACK).evaluate(Shifted(TRACK).t_at_distance(10.0))
+    assert f.position == Shifted(TRACK).evaluate(Shifted(TRACK).t_at_distance(f.distance))

@@ -44,15 +44,35 @@ from tweenlib.typing import FloatArray
 __all__ = ["ArcTable"]
 
 
-def _gauss(n: int) -> tuple[FloatArray, FloatArray]:
-    """Gauss–Legendre nodes and weights of n points, mapped to [0, 1]."""
-    x, w = np.polynomial.legendre.leggauss(n)
-    return (x + 1.0) / 2.0, w / 2.0
+def _gauss(nodes: tuple[float, ...], weights: tuple[float, ...]) -> tuple[FloatArray, FloatArray]:
+    """A Gauss–Legendre rule on [0, 1]: ``∫_0^1 f ≈ Σ w_k f(u_k)``, exact for degree < 2n.
+
+    The nodes and weights below are the exact ones rounded once to the nearest double
+    (the roots of the Legendre polynomial P_n by Newton's method on its three-term
+    recurrence in 60-digit decimals, ``u = (x + 1)/2``, ``w = 1 / ((1 − x²) P_n'(x)²)``;
+    Abramowitz & Stegun 25.4.29). ``numpy.polynomial.legendre.leggauss`` gives them only to
+    several ulps, and different ulps in different numpy releases, which would make every
+    arc length depend on the installed numpy.
+    """
+    return np.array(nodes), np.array(weights)
 
 
 #: The 10-point rule of the table, and the 5-point rule of the fits' short pieces.
-_G10, _G5 = _gauss(10), _gauss(5)
+_G10 = _gauss(
+    (0.01304673574141414, 0.06746831665550775, 0.1602952158504878, 0.2833023029353764,
+     0.4255628305091844, 0.5744371694908156, 0.7166976970646236, 0.8397047841495122,
+     0.9325316833444922, 0.9869532642585859),
+    (0.03333567215434407, 0.0747256745752903, 0.10954318125799102, 0.13463335965499817,
+     0.14776211235737644, 0.14776211235737644, 0.13463335965499817, 0.10954318125799102,
+     0.0747256745752903, 0.03333567215434407),
+)  # fmt: skip
+_G5 = _gauss(
+    (0.046910077030668004, 0.23076534494715845, 0.5, 0.7692346550528415, 0.953089922969332),
+    (0.11846344252809454, 0.23931433524968324, 0.28444444444444444, 0.23931433524968324,
+     0.11846344252809454),
+)  # fmt: skip
 NODES, WEIGHTS = _G10
+PIECE_NODES, PIECE_WEIGHTS = _G5
 
 #: Interval tolerance relative to the length (quadrature and polynomial fits), the
 #: subdivision depth cap (2**-50 wide), and the equal pieces every segment starts from.
