@@ -152,10 +152,12 @@ class PathFollower(Animation):
     ...     def distance_at(self, t): return 10.0 * t
     ...     def t_at_distance(self, s): return s / 10.0
     >>> f = PathFollower(Line(), speed=4.0)
-    >>> f.update(2.0), f.position, f.done
-    (0.0, (8.0, 0.0), False)
-    >>> f.update(1.0), f.position, f.done
-    (0.5, (10.0, 0.0), True)
+    >>> leftover = f.update(2.0)  # the part of dt past the end: none while it runs
+    >>> f.position, f.done, leftover
+    ((8.0, 0.0), False, 0.0)
+    >>> leftover = f.update(1.0)  # it arrives after 0.5 s of this step
+    >>> f.position, f.done, leftover
+    ((10.0, 0.0), True, 0.5)
     """
 
     # Slots, as the engine's: ~40 attributes are past a dict's shared-key limit, and each
@@ -417,8 +419,9 @@ class PathFollower(Animation):
 
         >>> from tweenlib.curves import LinearBezier
         >>> f = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0)
-        >>> f.update(1.0), f.update(1.0), f.position
-        (0.0, 0.0, (8.0, 0.0))
+        >>> leftovers = f.update(1.0), f.update(1.0)  # none: it has not arrived
+        >>> f.position, leftovers
+        ((8.0, 0.0), (0.0, 0.0))
         """
         if (
             self._lean

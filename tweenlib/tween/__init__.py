@@ -13,7 +13,8 @@ The time model (exact phase, split invariance, callback order) is described in
 
 >>> from tweenlib.tween import Tween, Wait
 >>> seq = Tween(0.0, 1.0, 0.5) + Wait(0.25) + Tween(1.0, 0.0, 0.5)
->>> seq.update(1.0), seq.total_duration
+>>> leftover = seq.update(1.0)  # the part of dt past the end: none while it runs
+>>> leftover, seq.total_duration
 (0.0, 1.25)
 """
 

@@ -132,7 +132,8 @@ class Animation:
 
     >>> from tweenlib.tween import Wait
     >>> w = Wait(2.0)
-    >>> w.update(0.5), w.elapsed, w.progress, w.total_duration
+    >>> leftover = w.update(0.5)  # the part of dt past the end: none while it runs
+    >>> leftover, w.elapsed, w.progress, w.total_duration
     (0.0, 0.5, 0.25, 2.0)
     """
 
@@ -323,10 +324,12 @@ class Animation:
 
         >>> from tweenlib.tween import Tween
         >>> tw = Tween(0.0, 10.0, 1.0)
-        >>> tw.update(0.25), tw.value
-        (0.0, 2.5)
-        >>> tw.update(1.0), tw.value, tw.done
-        (0.25, 10.0, True)
+        >>> leftover = tw.update(0.25)
+        >>> tw.value, leftover
+        (2.5, 0.0)
+        >>> leftover = tw.update(1.0)  # it ends 0.75 s into this step
+        >>> tw.value, tw.done, leftover
+        (10.0, True, 0.25)
         """
         step = check_dt(dt)
         if self._parent is not None or self._driver is not None:

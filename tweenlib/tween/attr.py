@@ -121,9 +121,9 @@ class PropTween(Animation):
     >>> class Ship: x = 0.0
     >>> ship = Ship()
     >>> tw = PropTween(ship, {"x": "+=100"}, 2.0)
-    >>> tw.update(0.5); ship.x
-    0.0
-    25.0
+    >>> leftover = tw.update(0.5)  # the part of dt past the end: none while it runs
+    >>> ship.x, leftover
+    (25.0, 0.0)
     """
 
     __slots__ = (

@@ -137,9 +137,9 @@ class Sequence(Composite):
     >>> from tweenlib.tween import Tween
     >>> a, b = Tween(0.0, 1.0, 1.0), Tween(10.0, 20.0, 1.0)
     >>> seq = a + b
-    >>> seq.update(1.5); a.value, b.value
-    0.0
-    (1.0, 15.0)
+    >>> leftover = seq.update(1.5)  # the part of dt past the end: none while it runs
+    >>> a.value, b.value, leftover
+    (1.0, 15.0, 0.0)
     """
 
     __slots__ = ()
@@ -188,9 +188,9 @@ class Parallel(Composite):
     >>> from tweenlib.tween import Tween
     >>> a, b = Tween(0.0, 1.0, 1.0), Tween(0.0, 1.0, 2.0)
     >>> par = a & b
-    >>> par.update(1.0); (a.value, b.value), par.total_duration
-    0.0
-    ((1.0, 0.5), 2.0)
+    >>> leftover = par.update(1.0)  # the part of dt past the end: none while it runs
+    >>> (a.value, b.value), par.total_duration, leftover
+    ((1.0, 0.5), 2.0, 0.0)
     """
 
     __slots__ = ()
@@ -246,10 +246,12 @@ class Call(Animation):
     >>> from tweenlib.tween import Tween
     >>> seen = []
     >>> seq = Tween(0.0, 1.0, 1.0) + Call(lambda: seen.append("hi"))
-    >>> seq.update(0.5), seen
-    (0.0, [])
-    >>> seq.update(0.5), seen
-    (0.0, ['hi'])
+    >>> leftover = seq.update(0.5)
+    >>> seen
+    []
+    >>> leftover = seq.update(0.5)
+    >>> seen
+    ['hi']
     """
 
     __slots__ = ("_fn",)

@@ -38,9 +38,9 @@ class Timeline(Composite):
     >>> from tweenlib.tween import Tween
     >>> a, b = Tween(0.0, 1.0, 1.0), Tween(0.0, 1.0, 1.0)
     >>> tl = Timeline().add(a).label("mid", at=0.5).add(b, at="mid+=0.25")
-    >>> tl.update(1.0); b.value, tl.total_duration
-    0.0
-    (0.25, 1.75)
+    >>> leftover = tl.update(1.0)  # the part of dt past the end: none while it runs
+    >>> b.value, tl.total_duration, leftover
+    (0.25, 1.75, 0.0)
     """
 
     __slots__ = ("_labels", "_prev")

@@ -82,9 +82,9 @@ class Tween(Animation):
     (140, 83, 162)
 
     >>> tw = Tween(0.0, 100.0, 2.0, delay=1.0)
-    >>> tw.update(2.0); tw.value
-    0.0
-    50.0
+    >>> leftover = tw.update(2.0)  # the part of dt past the end: none while it runs
+    >>> tw.value, leftover
+    (50.0, 0.0)
     >>> tw.value_at(3.0), tw.total_duration
     (100.0, 3.0)
     """
