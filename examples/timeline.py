@@ -7,9 +7,10 @@ a :class:`~tweenlib.tween.Call` at the end logs "menu ready" and starts the Play
 pulse (``repeat=-1, yoyo=True``). Pressing a button plays a toast, a
 :class:`~tweenlib.tween.Sequence` (pop in + wait + fade out) whose ``on_complete`` writes
 to the log; the buttons' ``pygame.Color``, the cursor's ``pygame.Vector2`` and the toast's
-``pygame.FRect`` are tweened through attribute paths (``"color"``, ``"cursor.y"``,
-``"rect.y"``). Space plays the intro backwards (``reverse()``) to close the menu and again
-to open it. The ruler at the bottom draws each child's span of the intro with the playhead.
+``pygame.FRect`` (a ``pygame.Rect`` on classic pygame, which has no FRect) are tweened
+through attribute paths (``"color"``, ``"cursor.y"``, ``"rect.y"``). Space plays the intro
+backwards (``reverse()``) to close the menu and again to open it. The ruler at the bottom
+draws each child's span of the intro with the playhead.
 
 While nobody presses anything (and always headless) the scene presses the next button
 every 2.5 s, so it keeps moving.
@@ -34,19 +35,22 @@ BUTTON_X, BUTTON_Y0, BUTTON_DY = 70, 170, 62
 AUTO_PRESS = 2.5  # seconds between the scene's own button presses when idle
 RULER = pygame.Rect(380, 380, 540, 170)
 IDLE, HILITE = (70, 80, 110), (90, 150, 230)  # button colours
+#: The toast's rect type: pygame-ce's float ``FRect``; classic pygame has none, and there
+#: its ``Rect`` takes the tweened ``"rect.y"`` rounded half up by the glue.
+FloatRect: type[pygame.Rect] = getattr(pygame, "FRect", pygame.Rect)
 
 
 class Widget:
     """Something on screen with the attributes the tweens animate.
 
-    ``color`` is a ``pygame.Color`` and ``rect`` a ``pygame.FRect``: tweens blend the colour
+    ``color`` is a ``pygame.Color`` and ``rect`` a :data:`FloatRect`: tweens blend the colour
     and write ``"rect.y"`` back through :mod:`tweenlib.pygame_glue`, keeping their types.
     """
 
     def __init__(self, x: float, y: float, alpha: float = 0.0, scale: float = 1.0) -> None:
         self.x, self.y, self.alpha, self.scale = x, y, alpha, scale
         self.color = pygame.Color(IDLE)
-        self.rect = pygame.FRect(x, y, 220, 40)
+        self.rect = FloatRect(x, y, 220, 40)
 
 
 class TimelineScene(Scene):

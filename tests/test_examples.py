@@ -231,7 +231,7 @@ def test_timeline_callbacks_and_reverse(screen: pygame.Surface) -> None:
 
 def test_timeline_press_plays_the_toast_sequence(screen: pygame.Surface) -> None:
     """Pressing a button moves the cursor and the toast's Sequence logs on_complete."""
-    from examples.timeline import BUTTON_DY, BUTTON_Y0, HILITE, IDLE, TimelineScene
+    from examples.timeline import BUTTON_DY, BUTTON_Y0, HILITE, IDLE, FloatRect, TimelineScene
 
     scene = TimelineScene()
     scene.update(2.0)
@@ -241,10 +241,11 @@ def test_timeline_press_plays_the_toast_sequence(screen: pygame.Surface) -> None
     assert scene.selected == 1 and scene.cursor.y == BUTTON_Y0 + BUTTON_DY
     assert scene.toast.alpha == 0.0
     assert scene.log[-1].endswith("toast 'Options': on_complete")
-    # pygame types stay pygame types: the Color ends exactly on its end value, FRect stays
+    # pygame types stay pygame types: the Color ends exactly on its end value, the FRect
+    # (a Rect on classic pygame) stays one
     assert scene.buttons[1].color == pygame.Color(HILITE)
     assert scene.buttons[0].color == pygame.Color(IDLE)
-    assert isinstance(scene.toast.rect, pygame.FRect) and scene.toast.rect.y == 300.0
+    assert type(scene.toast.rect) is FloatRect and scene.toast.rect.y == 300.0
     assert isinstance(scene.cursor, pygame.Vector2)
 
 

@@ -1076,7 +1076,7 @@ def test_pygame_rect_and_sprite_targets():
     f.update(2.0)
     assert rect.center == (8, 0)
     sprite = pygame.sprite.Sprite(group := pygame.sprite.Group())
-    sprite.rect = pygame.FRect(0, 0, 10, 10)
+    sprite.rect = getattr(pygame, "FRect", pygame.Rect)(0, 0, 10, 10)  # FRect: pygame-ce only
     g = PathFollower(OPEN, speed=4.0, target=sprite, attr="rect.center")
     g.update(2.5)
     assert sprite.rect.center == (10.0, 0.0)

@@ -172,9 +172,10 @@ def test_fblits_and_blits_agree_with_flags():
 
 def test_premultiplied_cache_draws_with_the_premultiplied_blend():
     """A premultiplied cache holds premul_alpha() copies and blits them premultiplied, on
-    both paths, within one colour level of straight alpha blending."""
+    both paths (fblits where pygame has it), within one colour level of straight alpha
+    blending."""
     if not hasattr(pygame.Surface, "premul_alpha"):
-        pytest.skip("premul_alpha is pygame-ce only")
+        pytest.skip("Surface.premul_alpha needs pygame-ce or pygame >= 2.1.4")
     img = _arrow()
     cache = RotationCache(img, buckets=8, premultiplied=True)
     plain = RotationCache(img, buckets=8)
@@ -183,10 +184,11 @@ def test_premultiplied_cache_draws_with_the_premultiplied_blend():
     pos = np.array([[20.0, 20.0], [26.0, 21.0], [90.0, 60.0]])
     angles = np.array([0.0, 45.0, 180.0])
     a, b, c = _blank(), _blank(), _blank()
-    draw_batch(a, cache, pos, angles, use_fblits=True)
-    draw_batch(b, cache, pos, angles, use_fblits=False)
+    draw_batch(a, cache, pos, angles, use_fblits=False)
+    if hasattr(pygame.Surface, "fblits"):  # pygame-ce only: there both paths draw the same
+        draw_batch(b, cache, pos, angles, use_fblits=True)
+        assert _pixels(a) == _pixels(b)
     draw_batch(c, plain, pos, angles)
-    assert _pixels(a) == _pixels(b)
     diff = np.abs(
         np.frombuffer(_pixels(a), np.uint8).astype(int) - np.frombuffer(_pixels(c), np.uint8)
     )

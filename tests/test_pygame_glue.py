@@ -29,6 +29,10 @@ from tweenlib.tween import Tweener
 
 coord = st.floats(-1e5, 1e5)
 knob = st.floats(-0.5, 1.5)
+IS_CE = getattr(pygame, "IS_CE", False)  # pygame-ce, not classic pygame
+needs_frect = pytest.mark.skipif(
+    not hasattr(pygame, "FRect"), reason="FRect is pygame-ce only (classic pygame has none)"
+)
 
 
 def sprite_with_rect(rect: Any) -> pygame.sprite.Sprite:
@@ -44,11 +48,17 @@ def sprite_with_rect(rect: Any) -> pygame.sprite.Sprite:
 
 @given(st.tuples(coord, coord, coord, coord), st.tuples(coord, coord, coord, coord), knob)
 def test_rect_lerp_rounds_each_component_half_up(a: Any, b: Any, t: float) -> None:
-    """Rect: ⌊(1−t)·a + t·b + ½⌋ per component, a Rect back; FRect: the float blend."""
+    """Rect: ⌊(1−t)·a + t·b + ½⌋ per component, a Rect back."""
     ra = pygame.Rect(*(round(v) for v in a))
     out = lerp_rect(ra, b, t)
     want = [math.floor((1 - t) * x + t * y + 0.5) for x, y in zip(ra, b, strict=True)]
     assert type(out) is pygame.Rect and list(out) == want
+
+
+@needs_frect
+@given(st.tuples(coord, coord, coord, coord), st.tuples(coord, coord, coord, coord), knob)
+def test_frect_lerp_is_the_float_blend(a: Any, b: Any, t: float) -> None:
+    """FRect: the float blend (to float32), an FRect back."""
     fa = pygame.FRect(*a)
     fout = lerp_rect(fa, pygame.FRect(*b), t)
     assert type(fout) is pygame.FRect
@@ -66,11 +76,17 @@ def test_rect_lerp_ends_exactly_on_its_ends(a: Any, b: Any) -> None:
 
 @given(st.lists(knob, min_size=1, max_size=20))
 def test_rect_batch_path_agrees_with_the_scalar_path(ts: list[float]) -> None:
-    """An ndarray t gives rows (m, 4) equal to the scalar Rects / FRects."""
+    """An ndarray t gives rows (m, 4) equal to the scalar Rects."""
     ra, rb = pygame.Rect(-3, 7, 10, 20), pygame.Rect(250, -40, 33, 1)
     rows = lerp_rect(ra, rb, np.array(ts))
     assert rows.shape == (len(ts), 4)
     assert rows.tolist() == [list(lerp_rect(ra, rb, t)) for t in ts]
+
+
+@needs_frect
+@given(st.lists(knob, min_size=1, max_size=20))
+def test_frect_batch_path_is_the_float_blend(ts: list[float]) -> None:
+    """An ndarray t gives FRect rows (m, 4): the float blend, unrounded."""
     fa, fb = pygame.FRect(0.25, 1, 2, 3), pygame.FRect(9, 8.5, 7, 6)
     frows = lerp_rect(fa, fb, np.array(ts))
     want = np.array([[(1 - t) * x + t * y for x, y in zip(fa, fb, strict=True)] for t in ts])
@@ -78,9 +94,15 @@ def test_rect_batch_path_agrees_with_the_scalar_path(ts: list[float]) -> None:
 
 
 def test_rect_types_dispatch_through_interpolate() -> None:
-    """interpolate() finds the Rect and FRect interpolators; b may be an (x, y, w, h) tuple."""
+    """interpolate() finds the Rect interpolator; b may be an (x, y, w, h) tuple."""
     assert interpolator_for(pygame.Rect(0, 0, 1, 1)) is lerp_rect
     assert interpolate(pygame.Rect(0, 0, 10, 10), (10, 10, 0, 0), 0.45) == pygame.Rect(5, 5, 6, 6)
+
+
+@needs_frect
+def test_frect_dispatches_through_interpolate() -> None:
+    """interpolate() finds the FRect interpolator; b may be a Rect."""
+    assert interpolator_for(pygame.FRect(0, 0, 1, 1)) is lerp_rect
     out = interpolate(pygame.FRect(0, 0, 10, 10), pygame.Rect(10, 10, 0, 0), 0.45)
     assert type(out) is pygame.FRect and list(out) == pytest.approx([4.5, 4.5, 5.5, 5.5])
 
@@ -158,23 +180,34 @@ def test_rect_attribute_values_round_half_up() -> None:
 
 
 def test_values_for_rect_and_vector_attributes_keep_the_type() -> None:
-    """as_rect / as_frect / keep_type convert what their type accepts, pass on the rest."""
+    """as_rect / keep_type convert what their type accepts, pass on the rest."""
     assert as_rect((0.5, 1.49, 10, 10.5)) == pygame.Rect(1, 1, 10, 11)
-    assert type(as_rect(pygame.FRect(1.5, 2, 3, 4))) is pygame.Rect
     assert as_rect("nope") == "nope"
-    assert type(as_frect((1.5, 2, 3, 4))) is pygame.FRect
     assert keep_type(pygame.Vector2)((3, 4)) == pygame.Vector2(3, 4)
     assert type(keep_type(pygame.Color)("red")) is pygame.Color
     assert keep_type(pygame.Vector2)("bad") == "bad"
 
 
-def test_pygame_alone_truncates_rect_floats() -> None:
-    """Why the writers exist: pygame truncates toward zero (3.99 -> 3, -3.99 -> -3)."""
+@needs_frect
+def test_values_for_frect_attributes_become_frects() -> None:
+    """as_frect makes an FRect of an (x, y, w, h); as_rect makes a Rect of an FRect."""
+    assert type(as_rect(pygame.FRect(1.5, 2, 3, 4))) is pygame.Rect
+    frect = as_frect((1.5, 2, 3, 4))
+    assert type(frect) is pygame.FRect and list(frect) == [1.5, 2.0, 3.0, 4.0]
+    assert as_frect("nope") == "nope"
+
+
+@pytest.mark.parametrize(
+    ("value", "ce", "classic"),
+    [(3.99, 3, 4), (-3.99, -3, -4), (2.5, 2, 3), (-2.5, -2, -3), (0.5, 0, 1), (1.49, 1, 1)],
+)
+def test_pygame_alone_does_not_round_half_up(value: float, ce: int, classic: int) -> None:
+    """Why the writers exist: a float set on a Rect attribute is truncated toward zero by
+    pygame-ce and rounded half away from zero by classic pygame 2.6, not ⌊x + ½⌋."""
     r = pygame.Rect(0, 0, 10, 10)
-    r.x = 3.99  # type: ignore[assignment]
-    assert r.x == 3
-    r.center = (4.9, 5.6)  # type: ignore[assignment]
-    assert r.center == (4, 5)
+    r.x = value  # type: ignore[assignment]
+    assert r.x == (ce if IS_CE else classic)
+    assert round_rect_attribute(value) == math.floor(value + 0.5)
 
 
 # --- end to end: tweens --------------------------------------------------------------------
@@ -227,9 +260,10 @@ def test_a_rect_target_is_written_rounded_too() -> None:
     tw = Tweener()
     tw.from_to(rect, {"x": 0.0}, {"x": 9.0}, 1.0)
     tw.update(0.5)
-    assert rect.x == 5  # 4.5 rounds up; pygame would truncate to 4
+    assert rect.x == 5  # 4.5 rounds up; pygame-ce would truncate to 4
 
 
+@needs_frect
 def test_frect_attributes_keep_floats() -> None:
     """An FRect attribute takes the float blend: nothing rounds it."""
     obj = type("Box", (), {})()
@@ -241,6 +275,7 @@ def test_frect_attributes_keep_floats() -> None:
     assert type(obj.frect) is pygame.FRect
 
 
+@needs_frect
 def test_a_whole_frect_tweens_as_an_frect() -> None:
     """The path "frect" blends FRect to FRect in floats; a tuple end is written as an FRect."""
     obj = type("Box", (), {})()

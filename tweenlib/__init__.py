@@ -32,6 +32,7 @@ from tweenlib.interpolate import lerp_angle, lerp_color, nlerp, shortest_angle, 
 from tweenlib.motion import SmoothDamp, Spring, approach, move_toward
 from tweenlib.tween import Call, Parallel, Sequence, Timeline, Tween, Tweener, Wait
 
+#: The release, and the one place it is written: ``pyproject.toml`` reads it from here.
 __version__ = "0.1.0"
 
 __all__ = [
@@ -68,3 +69,8 @@ __all__ = [
     "slerp",
     "tween",
 ]
+
+
+def __dir__() -> list[str]:
+    """The public API only (no ``annotations`` or other names the imports above bind)."""
+    return sorted(__all__)

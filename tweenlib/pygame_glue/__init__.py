@@ -8,7 +8,8 @@ to import it explicitly.
 
 - :mod:`.interpolators`, :mod:`.rects`: vector, colour, ``Rect`` and ``FRect`` interpolators;
 - :mod:`.writers`: what tweens and followers write back keeps the attribute's type, and a
-  ``Rect``'s ints are rounded (not truncated as pygame does);
+  ``Rect``'s ints are rounded half up (pygame-ce truncates, classic pygame rounds halves
+  away from zero);
 - :mod:`.draw`: :func:`draw_curve`, debug drawing of any curve or spline by arc length;
 - :mod:`.sprite`: :class:`RotatingSprite`, rotated from its original image (no drift);
 - :mod:`.batch`: array write-back and drawing for the batch engines (``write_centers``,

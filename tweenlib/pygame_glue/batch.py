@@ -52,10 +52,10 @@ def write_centers(
     checked before the first write: a bad row raises ``ValueError`` naming it and no
     target changes.
 
-    >>> rects = [pygame.Rect(0, 0, 10, 10), pygame.FRect(0, 0, 10, 10)]
-    >>> write_centers(rects, np.array([[12.5, 7.49], [12.5, 7.49]]))
+    >>> rects = [pygame.Rect(0, 0, 10, 10), pygame.Rect(0, 0, 10, 10)]
+    >>> write_centers(rects, np.array([[12.5, 7.49], [-2.5, 0.5]]))
     >>> rects[0].center, rects[1].center
-    ((13, 7), (12.5, 7.49))
+    ((13, 7), (-2, 1))
     """
     if anchor not in ANCHORS:
         near = suggest(anchor, ANCHORS, 2, cutoff=0.0)

@@ -87,8 +87,9 @@ def draw_curve(
 
     >>> from tweenlib.curves import QuadraticBezier
     >>> surf = pygame.Surface((64, 64))
-    >>> draw_curve(surf, QuadraticBezier((4, 60), (32, -40), (60, 60)), "white", points=False)
-    Rect(4, 10, 57, 51)
+    >>> curve = QuadraticBezier((4, 60), (32, -40), (60, 60))
+    >>> tuple(draw_curve(surf, curve, "white", points=False))  # the Rect of the pixels drawn
+    (4, 10, 57, 51)
     """
     _check_curve(curve)
     col = _check_color(color)

@@ -40,8 +40,9 @@ def lerp_vector(a: Any, b: Any, t: Any) -> Any:
     be a vector or a sequence of the same dimension. An ndarray ``t`` of shape ``(m,)`` gives an
     ``(m, dim)`` array.
 
-    >>> lerp_vector(pygame.Vector2(0, 0), pygame.Vector2(10, 20), 0.25)
-    Vector2(2.5, 5)
+    >>> v = lerp_vector(pygame.Vector2(0, 0), pygame.Vector2(10, 20), 0.25)
+    >>> type(v).__name__, tuple(v)
+    ('Vector2', (2.5, 5.0))
     """
     if type(t) is float and type(b) is type(a) and type(a) is Vector2:  # the per-frame case
         ax, ay = a
@@ -74,10 +75,11 @@ def lerp_pg_color(a: Any, b: Any, t: Any) -> Any:
     ``b`` may also be anything ``pygame.Color`` reads: a colour name (``"red"``), a hex
     string or a ``0xRRGGBBAA`` int, besides the tuples :func:`lerp_color` takes.
 
-    >>> lerp_pg_color(pygame.Color(255, 0, 0), pygame.Color(0, 255, 0), 0.5)
-    Color(255, 255, 0, 255)
-    >>> lerp_pg_color(pygame.Color("black"), "white", 1.0)
-    Color(255, 255, 255, 255)
+    >>> c = lerp_pg_color(pygame.Color(255, 0, 0), pygame.Color(0, 255, 0), 0.5)
+    >>> type(c).__name__, tuple(c)
+    ('Color', (255, 255, 0, 255))
+    >>> tuple(lerp_pg_color(pygame.Color("black"), "white", 1.0))
+    (255, 255, 255, 255)
     """
     if isinstance(b, (str, int)) and not isinstance(b, bool):
         b = as_color("b", b)
@@ -89,8 +91,8 @@ def prepare_vector(a: Any, b: Any) -> Prepared:
     component, ``type(a)`` back; ``at(t)`` is bit for bit what ``lerp_vector`` gives.
 
     >>> p = prepare_vector(pygame.Vector2(0, 0), (10, 20))
-    >>> p.at(0.25), p.end_columns, p.from_columns([1.0, 2.0])
-    (Vector2(2.5, 5), (10.0, 20.0), Vector2(1, 2))
+    >>> tuple(p.at(0.25)), p.end_columns, tuple(p.from_columns([1.0, 2.0]))  # Vector2s
+    ((2.5, 5.0), (10.0, 20.0), (1.0, 2.0))
     """
     lerp_vector(a, b, 0.5)  # its checks and messages
     cls = type(a)
@@ -101,8 +103,8 @@ def prepare_pg_color(a: Any, b: Any) -> Prepared:
     """:func:`lerp_pg_color` prepared: HSV, shorter hue (:func:`prepare_color`); a colour
     name, hex string or int ``b`` is read by ``pygame.Color`` first (``at(1.0)`` is that Color).
 
-    >>> prepare_pg_color(pygame.Color(255, 0, 0), "lime").at(0.5)
-    Color(255, 255, 0, 255)
+    >>> tuple(prepare_pg_color(pygame.Color(255, 0, 0), "lime").at(0.5))  # a Color
+    (255, 255, 0, 255)
     """
     if isinstance(b, (str, int)) and not isinstance(b, bool):
         b = as_color("b", b)
@@ -122,8 +124,9 @@ def keep_type(cls: type) -> Callable[[Any], Any]:
     converted (a tuple end becomes a ``Vector2``, ``"red"`` a ``Color``), so the attribute
     keeps its type; a value ``cls`` refuses is passed on for the attribute to refuse.
 
-    >>> keep_type(pygame.Vector2)((3, 4))
-    Vector2(3, 4)
+    >>> v = keep_type(pygame.Vector2)((3, 4))
+    >>> type(v).__name__, tuple(v)
+    ('Vector2', (3.0, 4.0))
     """
 
     def write(value: Any) -> Any:

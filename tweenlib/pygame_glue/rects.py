@@ -1,10 +1,11 @@
 """``Rect`` and ``FRect`` values: interpolation, and conversions for writing them.
 
-pygame stores ``Rect`` coordinates as ints and *truncates* a float assigned to one
+pygame stores ``Rect`` coordinates as ints. pygame-ce *truncates* a float assigned to one
 (``rect.x = 3.99`` gives 3, ``-3.99`` gives -3), so a tween written through it stops a pixel
-short and jitters by a pixel around zero. Here every float bound for a ``Rect`` is rounded
-half up, ``⌊x + ½⌋``, instead: an even pattern of steps, and an end value that lands exactly.
-``FRect`` (pygame-ce only) keeps floats.
+short and jitters by a pixel around zero; classic pygame 2.6 rounds halves away from zero
+(2.5 gives 3, -2.5 gives -3), an uneven step at zero. Here every float bound for a ``Rect``
+is rounded half up, ``⌊x + ½⌋``, instead, on both: an even pattern of steps, and an end
+value that lands exactly. ``FRect`` (pygame-ce only) keeps floats.
 """
 
 from __future__ import annotations
@@ -61,8 +62,9 @@ def lerp_rect(a: Any, b: Any, t: Any) -> Any:
     floats. ``b`` may be a Rect, FRect or ``(x, y, w, h)``; ``t`` may leave [0, 1]. An ndarray
     ``t`` gives an array ``t.shape + (4,)`` (rounded for a ``Rect``, as the scalar path).
 
-    >>> lerp_rect(pygame.Rect(0, 0, 10, 10), pygame.Rect(10, 5, 20, 10), 0.25)
-    Rect(3, 1, 13, 10)
+    >>> r = lerp_rect(pygame.Rect(0, 0, 10, 10), pygame.Rect(10, 5, 20, 10), 0.25)
+    >>> type(r).__name__, tuple(r)
+    ('Rect', (3, 1, 13, 10))
     """
     t = knob(t)
     ax, ay, aw, ah = _components("a", a)
@@ -110,8 +112,9 @@ def as_rect(value: Any) -> Any:
     """A value about to be assigned to an attribute holding a ``Rect``: a ``Rect`` (an FRect
     or ``(x, y, w, h)`` rounded half up); anything else is passed on.
 
-    >>> as_rect((0.5, 1.49, 10, 10.5))
-    Rect(1, 1, 10, 11)
+    >>> r = as_rect((0.5, 1.49, 10, 10.5))
+    >>> type(r).__name__, tuple(r)
+    ('Rect', (1, 1, 10, 11))
     """
     if isinstance(value, Rect):
         return value

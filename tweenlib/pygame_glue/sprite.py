@@ -35,8 +35,8 @@ class RotatingSprite(pygame.sprite.Sprite):
 
     >>> ship = RotatingSprite(pygame.Surface((20, 10)), pos=(100.4, 50.6))
     >>> ship.angle = 90.0
-    >>> ship.image.get_size(), ship.rect.center, ship.pos
-    ((10, 20), (100, 51), Vector2(100.4, 50.6))
+    >>> ship.image.get_size(), ship.rect.center, tuple(ship.pos)
+    ((10, 20), (100, 51), (100.4, 50.6))
     """
 
     # Always set from __init__ on: narrower than Sprite's optional attributes.

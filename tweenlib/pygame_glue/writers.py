@@ -4,15 +4,19 @@ Registered with :func:`tweenlib.tween.props.register_writer` on import (the engi
 a writer once per animation and applies it to every value it writes):
 
 - an attribute *of* a ``Rect`` (``"rect.x"``, ``"rect.center"``): numbers rounded half up
-  (:func:`~tweenlib.pygame_glue.rects.round_rect_attribute`), where pygame would truncate;
+  (:func:`~tweenlib.pygame_glue.rects.round_rect_attribute`), where pygame-ce would
+  truncate and classic pygame round halves away from zero;
 - an attribute *holding* a ``Rect``, ``FRect``, ``Vector2``, ``Vector3`` or ``Color``: the
   value written keeps that type (a tuple end becomes a ``Vector2``, ``"red"`` a ``Color``).
 
 >>> from tweenlib.tween.props import writer_for
 >>> sprite = pygame.sprite.Sprite()
 >>> sprite.rect = pygame.Rect(0, 0, 4, 4)
->>> writer_for(sprite, "rect.center")((2.5, -0.5)), writer_for(sprite, "rect")((1.5, 2, 3, 4))
-((3, 0), Rect(2, 2, 3, 4))
+>>> writer_for(sprite, "rect.center")((2.5, -0.5))
+(3, 0)
+>>> r = writer_for(sprite, "rect")((1.5, 2, 3, 4))
+>>> type(r).__name__, tuple(r)
+('Rect', (2, 2, 3, 4))
 """
 
 from __future__ import annotations
