@@ -16,8 +16,10 @@ from collections.abc import Sequence
 from typing import Any, TypeVar, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._validate import finite_array, real
+from tweenlib.typing import FloatArray
 
 V = TypeVar("V")
 
@@ -113,6 +115,10 @@ def _lerp_array(a: Any, b: Any, t: Any) -> Any:
     return (1.0 - t) * fa + t * fb
 
 
+@overload
+def inverse_lerp(a: float, b: float, v: float) -> float: ...
+@overload
+def inverse_lerp(a: npt.ArrayLike, b: npt.ArrayLike, v: npt.ArrayLike) -> FloatArray: ...
 def inverse_lerp(a: Any, b: Any, v: Any) -> Any:
     """The knob ``t`` at which ``lerp(a, b, t) == v``: ``(v - a) / (b - a)``.
 
@@ -135,6 +141,18 @@ def inverse_lerp(a: Any, b: Any, v: Any) -> Any:
     return (arr_v - arr_a) / span
 
 
+@overload
+def remap(v: float, in_a: float, in_b: float, out_a: float, out_b: float) -> float: ...
+@overload
+def remap(v: float, in_a: float, in_b: float, out_a: V, out_b: V) -> V: ...
+@overload
+def remap(
+    v: npt.NDArray[Any],
+    in_a: npt.ArrayLike,
+    in_b: npt.ArrayLike,
+    out_a: npt.ArrayLike,
+    out_b: npt.ArrayLike,
+) -> FloatArray: ...
 def remap(v: Any, in_a: Any, in_b: Any, out_a: Any, out_b: Any) -> Any:
     """Map ``v`` from the range ``[in_a, in_b]`` onto ``[out_a, out_b]`` (not clamped).
 
@@ -162,6 +180,10 @@ def clamp(v: float, lo: float = 0.0, hi: float = 1.0) -> float:
 WEIGHT_TOLERANCE = 1e-9
 
 
+@overload
+def blend(values: Sequence[float], weights: Sequence[float]) -> float: ...
+@overload
+def blend(values: Sequence[V], weights: Sequence[float]) -> V: ...
 def blend(values: Sequence[Any], weights: Sequence[float]) -> Any:
     """Weighted blend ``Σ wᵢ·vᵢ`` of N values; the weights must sum to 1 (within 1e-9).
 

@@ -15,9 +15,10 @@ alpha) are those of CSS Color 4 §12; see :mod:`tweenlib.interpolate.colormix`.
 from __future__ import annotations
 
 import sys
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._validate import choice
 from tweenlib.interpolate._checks import knob
@@ -165,6 +166,40 @@ def to_hex(color: ColorLike, alpha: bool | None = None) -> str:
     return str(emit_color("hex", rgba, 4 if (has_alpha if alpha is None else alpha) else 3))
 
 
+# The result has the kind of ``a`` (see the docstring); a pygame.Color, which this module
+# cannot name without importing pygame, falls to the last overload.
+@overload
+def lerp_color(
+    a: str, b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> str: ...
+@overload
+def lerp_color(
+    a: tuple[int, ...], b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> tuple[int, ...]: ...
+@overload
+def lerp_color(
+    a: tuple[float, ...], b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> tuple[float, ...]: ...
+@overload
+def lerp_color(
+    a: list[int], b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> list[int]: ...
+@overload
+def lerp_color(
+    a: list[float], b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> list[float]: ...
+@overload
+def lerp_color(
+    a: npt.NDArray[Any], b: ColorLike, t: Any, space: str = "hsv", hue: str = "shorter"
+) -> FloatArray: ...
+@overload
+def lerp_color(
+    a: ColorLike, b: ColorLike, t: npt.NDArray[Any], space: str = "hsv", hue: str = "shorter"
+) -> FloatArray: ...
+@overload
+def lerp_color(
+    a: ColorLike, b: ColorLike, t: float, space: str = "hsv", hue: str = "shorter"
+) -> Any: ...
 def lerp_color(
     a: ColorLike, b: ColorLike, t: Any, space: str = "hsv", hue: str = "shorter"
 ) -> Any:

@@ -18,15 +18,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, TypeVar, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._glue import load_pygame_glue
 from tweenlib._validate import finite_array
 from tweenlib.blend import lerp
 from tweenlib.interpolate._checks import knob, number
 from tweenlib.typing import Interpolator
+
+T = TypeVar("T")
 
 __all__ = ["interpolate", "interpolator_for", "register_interpolator", "registered_types"]
 
@@ -106,6 +109,12 @@ def interpolator_for(value: Any) -> Interpolator[Any]:
     return fn
 
 
+@overload
+def interpolate(a: float, b: float, t: float) -> float: ...
+@overload
+def interpolate(a: Any, b: Any, t: npt.NDArray[Any]) -> Any: ...
+@overload
+def interpolate(a: T, b: Any, t: float) -> T: ...
 def interpolate(a: Any, b: Any, t: Any) -> Any:
     """Blend ``a`` towards ``b`` by ``t`` with the interpolator for ``type(a)``.
 

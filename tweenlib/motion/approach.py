@@ -18,13 +18,16 @@ from __future__ import annotations
 
 import copy
 import math
-from typing import Any
+from collections.abc import Sequence
+from typing import Any, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._validate import finite_array, non_negative, positive, real
 from tweenlib.interpolate import interpolate, lerp_color, parse_color, shortest_angle, to_hex
 from tweenlib.motion import _values as vals
+from tweenlib.typing import FloatArray
 
 _LN2 = math.log(2.0)
 
@@ -36,6 +39,49 @@ def _keep(dt: Any, half_life: Any) -> tuple[float, float]:
     return step, 2.0 ** (-step / h)
 
 
+# Numbers give floats, arrays float arrays, tuples and lists of numbers the same kind of
+# floats; vector objects and colours (with ``space``) come back in their own kind.
+@overload
+def approach(
+    current: float, target: float, dt: float, half_life: float, *, space: None = None
+) -> float: ...
+@overload
+def approach(
+    current: npt.NDArray[Any],
+    target: npt.ArrayLike,
+    dt: float,
+    half_life: float,
+    *,
+    space: None = None,
+) -> FloatArray: ...
+@overload
+def approach(
+    current: tuple[float, ...],
+    target: Sequence[float],
+    dt: float,
+    half_life: float,
+    *,
+    space: None = None,
+) -> tuple[float, ...]: ...
+@overload
+def approach(
+    current: list[float],
+    target: Sequence[float],
+    dt: float,
+    half_life: float,
+    *,
+    space: None = None,
+) -> list[float]: ...
+@overload
+def approach(
+    current: Any,
+    target: Any,
+    dt: float,
+    half_life: float,
+    *,
+    space: str | None = None,
+    hue: str = "shorter",
+) -> Any: ...
 def approach(
     current: Any,
     target: Any,

@@ -10,15 +10,36 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any
+from collections.abc import Sequence
+from typing import Any, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib._validate import finite_array, non_negative, real
 from tweenlib.interpolate import shortest_angle
 from tweenlib.motion import _values as vals
+from tweenlib.typing import FloatArray
 
 
+# Numbers give floats, arrays float arrays, tuples and lists of numbers the same kind of
+# floats; vector objects (pygame.Vector2) come back in their own kind.
+@overload
+def move_toward(current: float, target: float, max_delta: float) -> float: ...
+@overload
+def move_toward(
+    current: npt.NDArray[Any], target: npt.ArrayLike, max_delta: float
+) -> FloatArray: ...
+@overload
+def move_toward(
+    current: tuple[float, ...], target: Sequence[float], max_delta: float
+) -> tuple[float, ...]: ...
+@overload
+def move_toward(
+    current: list[float], target: Sequence[float], max_delta: float
+) -> list[float]: ...
+@overload
+def move_toward(current: Any, target: Any, max_delta: float) -> Any: ...
 def move_toward(current: Any, target: Any, max_delta: float) -> Any:
     """``target`` if within ``max_delta`` of ``current``, else ``max_delta`` along the way.
 
