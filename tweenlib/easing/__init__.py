@@ -8,7 +8,13 @@
   ``power(p)``, ``back(overshoot)``, ``elastic(amplitude, period)``;
 * CSS timing functions (:mod:`~tweenlib.easing.css`): ``cubic_bezier(x1, y1, x2, y2)``,
   ``steps(n, position)`` and the presets ``ease``, ``ease_in``, ``ease_out``, ``ease_in_out``;
-* look-up by name or CSS string: :func:`get`, and :func:`names` for galleries.
+* CSS ``linear()`` (:mod:`~tweenlib.easing.piecewise`): :func:`linear_points`, and
+  :func:`linear_from`, which fits a point list to any curve or a ``Spring``
+  (:mod:`~tweenlib.easing.fit`);
+* other ecosystems' names and semantics: :func:`gsap`, :func:`dotween`, :func:`godot`;
+  easings made of easings: :func:`reflected`, :func:`halves`;
+* look-up by name or CSS string in any of these spellings: :func:`get`, and :func:`names`
+  for galleries.
 
 Every easing takes a float and returns a float through pure-Python arithmetic, or takes an
 ndarray and returns an ndarray through whole-array numpy (the two paths agree to 1e-12).
@@ -31,6 +37,7 @@ True
 from __future__ import annotations
 
 from tweenlib.easing._core import Easing, Family
+from tweenlib.easing.compose import halves, reflected
 from tweenlib.easing.css import (
     CubicBezier,
     Steps,
@@ -41,6 +48,11 @@ from tweenlib.easing.css import (
     ease_out,
     steps,
 )
+from tweenlib.easing.dotween import dotween
+from tweenlib.easing.fit import SteppedMotion, linear_from
+from tweenlib.easing.godot import godot
+from tweenlib.easing.gsap import gsap
+from tweenlib.easing.piecewise import PiecewiseLinear, linear_points
 from tweenlib.easing.polynomial import (
     in_cubic,
     in_out_cubic,
@@ -97,15 +109,21 @@ __all__ = [
     "CubicBezier",
     "Easing",
     "Family",
+    "PiecewiseLinear",
+    "SteppedMotion",
     "Steps",
     "back",
     "cubic_bezier",
+    "dotween",
     "ease",
     "ease_in",
     "ease_in_out",
     "ease_out",
     "elastic",
     "get",
+    "godot",
+    "gsap",
+    "halves",
     "in_back",
     "in_bounce",
     "in_circ",
@@ -127,6 +145,8 @@ __all__ = [
     "in_quint",
     "in_sine",
     "linear",
+    "linear_from",
+    "linear_points",
     "names",
     "out_back",
     "out_bounce",
@@ -149,5 +169,6 @@ __all__ = [
     "out_quint",
     "out_sine",
     "power",
+    "reflected",
     "steps",
 ]
