@@ -532,7 +532,10 @@ def test_get_passes_callables_through_and_rejects_others() -> None:
         ("in_out_cubik", r"closest: in_out_cubic"),
         ("bounse_out", r"unknown easing 'bounse_out'; closest: bounce_out"),
         ("cubic-bezier(1, 2, 3)", r"cubic-bezier needs 4 numbers, got 3"),
-        ("cubic-bezier(a, 0, 1, 1)", r"x1 must be a CSS number .*got 'a' in spec='cubic-bezier\(a"),
+        (
+            "cubic-bezier(a, 0, 1, 1)",
+            r"x1 must be a CSS number .*got 'a' in spec='cubic-bezier\(a",
+        ),
         ("cubic-bezier(1.5, 0, 0.5, 1)", r"x1 must be in \[0, 1\] \(CSS cubic-bezier\), got 1.5"),
         ("steps(0)", r"n must be >= 1 for position 'jump-end', got 0"),
         ("steps(2.5)", r"n must be a CSS integer, got '2.5' in spec='steps\(2.5\)'"),

@@ -16,9 +16,10 @@ short. The guarantee is ``|f(t) − L(t)| ≤ max_error`` at the ``2N + 1`` chec
 A motion (``tweenlib.motion.Spring`` or anything with ``value``, ``target``, ``update(dt)``
 and ``at_rest(tolerance)``) is copied (``copy.copy``; the one passed in is not stepped) and
 run from its current state: the curve is ``(x(τ) − x₀)/(target − x₀)`` over ``τ`` in
-``[0, duration]``; ``duration`` defaults to the first time (on a 1/240 s grid, at most an
-hour) at which it is at rest within ``max_error/4`` of the gap, and the curve ends at
-exactly 1 there.
+``[0, duration]``; ``duration`` defaults to a time on a 1/240 s grid (at most an hour) at
+which it is at rest within ``max_error/4`` of the gap and one step earlier was not (found by
+doubling, then bisection, each trial one ``update`` of the whole time, which a ``Spring``
+takes exactly), and the curve ends at exactly 1 there.
 """
 
 from __future__ import annotations
@@ -74,7 +75,9 @@ def linear_from(
     """
     tol = positive("max_error", max_error)
     if tol > 0.5:
-        raise ValueError(f"max_error must be <= 0.5 (a fraction of the whole change), got {max_error!r}")
+        raise ValueError(
+            f"max_error must be <= 0.5 (a fraction of the whole change), got {max_error!r}"
+        )
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
         raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
     if callable(source):
@@ -191,16 +194,29 @@ def _motion_curve(
 
 
 def _settle_time(motion: SteppedMotion, tolerance: float) -> float:
-    runner = copy.copy(motion)
-    steps = 0
-    while not runner.at_rest(tolerance):
-        steps += 1
-        if steps * _SETTLE_STEP > _SETTLE_LIMIT:
+    """A time on the 1/240 s grid at which the motion is at rest and one step earlier it was
+    not: doubling from one step, then bisection (one ``update`` of each trial time)."""
+
+    def resting(steps: int) -> bool:
+        runner = copy.copy(motion)
+        if steps:
+            runner.update(steps * _SETTLE_STEP)
+        return bool(runner.at_rest(tolerance))
+
+    if resting(0):
+        raise ValueError("source is already at rest: there is no motion to fit")
+    busy, rest = 0, 1
+    while not resting(rest):
+        busy, rest = rest, 2 * rest
+        if rest * _SETTLE_STEP > _SETTLE_LIMIT:
             raise ValueError(
                 f"source does not come to rest within {_SETTLE_LIMIT:g} s (undamped?); "
                 "pass duration= to fit a fixed span"
             )
-        runner.update(_SETTLE_STEP)
-    if steps == 0:
-        raise ValueError("source is already at rest: there is no motion to fit")
-    return steps * _SETTLE_STEP
+    while rest - busy > 1:
+        middle = (busy + rest) // 2
+        if resting(middle):
+            rest = middle
+        else:
+            busy = middle
+    return rest * _SETTLE_STEP

@@ -253,7 +253,7 @@ def parse_linear(body: str, spec: str) -> PiecewiseLinear:
             )
         output = css_number(tokens[number_at[0]], f"{what} output", spec)
         where = []
-        for tok in tokens[:number_at[0]] + tokens[number_at[0] + 1 :]:
+        for tok in tokens[: number_at[0]] + tokens[number_at[0] + 1 :]:
             found = _PERCENT.fullmatch(tok)
             text = found.group(1) if found else tok
             where.append(css_number(text, f"{what} percentage", spec) / 100.0)

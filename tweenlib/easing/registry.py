@@ -133,9 +133,9 @@ def _parse(spec: str) -> Easing:
             return BUILTINS[penner]
     if _DOTWEEN.fullmatch(text) and text in dotween_names():
         return dotween(text)
-    if call is not None or "." in text or text in GSAP_FAMILIES:
-        if ascii_lower(text.split("(")[0].split(".")[0]) in GSAP_FAMILIES:
-            return gsap(text)
+    gsap_like = call is not None or "." in text or text in GSAP_FAMILIES
+    if gsap_like and ascii_lower(text.split("(")[0].split(".")[0]) in GSAP_FAMILIES:
+        return gsap(text)
     raise ValueError(_unknown(spec))
 
 
@@ -146,7 +146,9 @@ def _css_function(spec: str, name: str, body: str) -> Easing:
     if name == "cubic-bezier":
         if len(args) != 4:
             raise ValueError(f"cubic-bezier needs 4 numbers, got {len(args)} in spec={spec!r}")
-        x1, y1, x2, y2 = (css_number(a, w, spec) for a, w in zip(args, ("x1", "y1", "x2", "y2")))
+        x1, y1, x2, y2 = (
+            css_number(a, w, spec) for a, w in zip(args, ("x1", "y1", "x2", "y2"), strict=True)
+        )
         return cubic_bezier(x1, y1, x2, y2)
     if not 1 <= len(args) <= 2:
         raise ValueError(f"steps needs an integer and an optional position, got spec={spec!r}")
