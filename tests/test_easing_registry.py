@@ -107,6 +107,8 @@ def test_css_numbers_are_read_as_css_reads_them(spec: str, expected: tuple[float
         ("steps(\u0664)", r"n must be a CSS integer, got '\u0664'"),
         ("steps(4, \u00a0end)", r"position must be one of .*got '\\xa0end'"),
         ("steps(-1)", r"n must be >= 1 for position 'jump-end', got -1"),
+        ("steps (4)", r"unknown easing 'steps \(4\)'; closest: steps\(\.\.\.\)"),
+        ("back.out (1.7)", r"unknown GSAP ease 'back.out \(1.7\)'; closest: back.out\(1.7\)"),
     ],
 )
 def test_what_css_does_not_call_a_number_is_refused(spec: str, message: str) -> None:

@@ -33,8 +33,9 @@ CSS_SPACE = " \t\n\r\f"
 
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+|[0-9]*\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _INTEGER = re.compile(r"[+-]?[0-9]+")
-#: ``name(body)`` with an identifier-like name (letters, digits, ``-``, ``_``, ``.``).
-_CALL = re.compile(r"([A-Za-z][A-Za-z0-9_.\-]*)[ \t\n\r\f]*\((.*)\)", re.S)
+#: ``name(body)`` with an identifier-like name (letters, digits, ``-``, ``_``, ``.``) and, as
+#: in a CSS function token, no whitespace before the parenthesis.
+_CALL = re.compile(r"([A-Za-z][A-Za-z0-9_.\-]*)\((.*)\)", re.S)
 _UPPER = str.maketrans("ABCDEFGHIJKLMNOPQRSTUVWXYZ", "abcdefghijklmnopqrstuvwxyz")
 
 

@@ -119,7 +119,7 @@ def _parse(spec: str) -> Easing:
     head, args = text, None
     if text.endswith(")") and "(" in text:
         cut = text.index("(")
-        head, args = strip_css(text[:cut]), split_args(text[cut + 1 : -1])
+        head, args = text[:cut], split_args(text[cut + 1 : -1])
     if head == "steps":
         return _steps(spec, args)
     found = _NAME.fullmatch(head) if not any(c in head for c in CSS_SPACE) else None
