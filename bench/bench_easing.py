@@ -6,10 +6,13 @@ plus the bare cost of calling a one-line Python function in the same loop as a f
 Vectorised: one call on 1e5 float64 values against a pytweening list comprehension over the
 same values as Python floats, and against a minimal hand-written numpy expression (no input
 checks) as the floor.
+CSS ``linear()``: a spring fitted by ``linear_from`` evaluated by ours against ``np.interp``
+(what a user would reach for) and a hand-written ``bisect`` + lerp, one float and 1e5 values.
 """
 
 from __future__ import annotations
 
+import bisect
 import math
 import statistics
 import time
@@ -21,6 +24,7 @@ import pytweening
 
 from bench._harness import ns, table, us
 from tweenlib import easing
+from tweenlib.motion import Spring
 
 #: (ours, pytweening's) — the first three carry the issue's goal (ratio ≤ 1.0).
 SCALAR_PAIRS = [
@@ -190,12 +194,64 @@ def _batch_rows() -> tuple[list[list[str]], dict[str, float]]:
     return rows, speedups
 
 
+def _linear_rows() -> tuple[list[list[str]], str]:
+    start = time.perf_counter()
+    fitted = easing.linear_from(Spring(0.0, 1.0, stiffness=170.0, damping=10.0), max_error=1e-3)
+    fit_ms = (time.perf_counter() - start) * 1e3
+    xs, ys = [x for x, _ in fitted.points], [y for _, y in fitted.points]
+    xa, ya = np.array(xs), np.array(ys)
+
+    def by_hand(t: float) -> float:
+        i = min(max(bisect.bisect_right(xs, t) - 1, 0), len(xs) - 2)
+        return ys[i] + (t - xs[i]) / (xs[i + 1] - xs[i]) * (ys[i + 1] - ys[i])
+
+    def interp(t: float) -> float:
+        return float(np.interp(t, xa, ya))
+
+    t = np.random.default_rng(4).random(N_BATCH)
+    np.testing.assert_allclose(fitted(t), np.interp(t, xa, ya), atol=1e-12)  # same maths
+    ours, theirs, hand = side_by_side(
+        [_scalar_loop(fitted), _scalar_loop(interp), _scalar_loop(by_hand)]
+    )
+    many, many_interp = side_by_side([lambda: fitted(t), lambda: np.interp(t, xa, ya)], rounds=5)
+    rows = [
+        [
+            "one float",
+            ns(ours.seconds / len(TS)),
+            "`np.interp` on a float",
+            ns(theirs.seconds / len(TS)),
+            f"**{1.0 / theirs.ratio:.2f}**",
+        ],
+        [
+            "one float",
+            ns(ours.seconds / len(TS)),
+            "`bisect` + lerp by hand",
+            ns(hand.seconds / len(TS)),
+            f"{1.0 / hand.ratio:.2f}",
+        ],
+        [
+            f"{N_BATCH:,} values",
+            f"{many.seconds / N_BATCH * 1e9:.3g}",
+            "`np.interp`",
+            f"{many_interp.seconds / N_BATCH * 1e9:.3g}",
+            f"**{1.0 / many_interp.ratio:.2f}**",
+        ],
+    ]
+    note = (
+        f"The spring (k = 170, c = 10) became {len(xs)} points within 0.001, spanning"
+        f" {fitted.duration:.3f} s, in {fit_ms:.0f} ms. Ours checks `t` and follows the"
+        " spec (equal inputs, extrapolation); `np.interp` clamps and checks nothing."
+    )
+    return rows, note
+
+
 def run() -> str:
     """Time everything, return the Markdown section for bench/README.md."""
     scalar, ratios = _scalar_rows()
     batch, speedups = _batch_rows()
     met_scalar = all(ratios[n] <= 1.0 for n in SCALAR_GOALS)
     met_batch = [n for n, s in speedups.items() if s >= 30.0]
+    linear_rows, linear_note = _linear_rows()
     t = np.random.default_rng(3).random(N_BATCH)
     sin_ns = side_by_side([lambda: np.sin(t)], rounds=5)[0].seconds / N_BATCH * 1e9
     parts = [
@@ -249,6 +305,12 @@ def run() -> str:
         "Not the same numbers: pytweening's `easeOutBounce` uses 2.65/2.75 in its last arc"
         " (Penner: 2.625/2.75) and ends at 0.994375 instead of 1; its `easeInOutElastic` uses"
         " period 0.5 where Penner's default is 0.45 (the work per call is the same).",
+        "",
+        "### CSS `linear()`: a spring fitted by `linear_from`",
+        "",
+        table(["input", "ours ns", "peer", "peer ns", "ours / peer"], linear_rows),
+        "",
+        linear_note,
     ]
     return "\n".join(parts)
 

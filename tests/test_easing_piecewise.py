@@ -98,6 +98,15 @@ def test_float_and_array_paths_agree(stops: list[Any], ts: list[float]) -> None:
     np.testing.assert_allclose(f(np.array(ts)), [f(t) for t in ts], rtol=0, atol=1e-12)
 
 
+@given(STOPS, st.lists(st.floats(0, 1), min_size=1, max_size=20))
+def test_the_fast_array_path_gives_the_specs_steps(stops: list[Any], ts: list[float]) -> None:
+    """Calling on an array (np.interp where no input repeats and [0, 1] is covered) gives
+    what at(), which always runs the spec's steps, gives."""
+    f = linear_points([-0.1, *stops, 1.1])  # first input 0, last >= 1: [0, 1] covered
+    t = np.array(ts)
+    np.testing.assert_allclose(f(t), f.at(t), rtol=0, atol=1e-12)
+
+
 @given(STOPS)
 def test_inputs_never_decrease_and_css_round_trips(stops: list[Any]) -> None:
     """The created points are non-decreasing in input; css() parses back to the same points."""

@@ -55,7 +55,7 @@ class PiecewiseLinear:
     when it was made from a motion (a spring), else None.
     """
 
-    __slots__ = ("_n", "_xa", "_xs", "_ya", "_ys", "duration", "points")
+    __slots__ = ("_interp", "_n", "_xa", "_xs", "_ya", "_ys", "duration", "points")
 
     def __init__(
         self, points: Iterable[tuple[float, float]], duration: float | None = None
@@ -66,6 +66,11 @@ class PiecewiseLinear:
         self._xa, self._ya = np.array(self._xs), np.array(self._ys)
         self._n = len(self.points)
         self.duration = duration
+        # np.interp is one C loop and the same lerp (rounded in another order, within 1e-15)
+        # where no input repeats or nearly so (its slope (yb − ya)/(xb − xa) must not
+        # overflow) and the points cover [0, 1], so nothing extrapolates.
+        gaps = np.diff(self._xa)
+        self._interp = bool(gaps.min() > 1e-9 and self._xs[0] <= 0.0 <= 1.0 <= self._xs[-1])
 
     @overload
     def __call__(self, t: float, /) -> float: ...
@@ -90,7 +95,7 @@ class PiecewiseLinear:
         if isinstance(x, np.ndarray):
             if x.dtype.kind not in "iuf" or not np.isfinite(x).all():
                 raise ValueError(f"x must be a finite real array, got {_short(x)}")
-            return self._batch(x.astype(np.float64, copy=False))
+            return self._spec_batch(x.astype(np.float64, copy=False))
         if isinstance(x, bool) or not isinstance(x, numbers.Real):
             raise TypeError(f"x must be a real number or an ndarray, got {_short(x)}")
         return self._fast(real("x", x))
@@ -108,7 +113,15 @@ class PiecewiseLinear:
         ya = ys[i]
         return ya + (x - xa) / (xb - xa) * (ys[i + 1] - ya)
 
-    def _batch(self, x: FloatArray) -> FloatArray:
+    def _batch(self, t: FloatArray) -> FloatArray:
+        """The output at each ``t`` in [0, 1] (the public array path and the kernel)."""
+        if self._interp:
+            out: FloatArray = np.interp(t, self._xa, self._ya)
+            return out
+        return self._spec_batch(t)
+
+    def _spec_batch(self, x: FloatArray) -> FloatArray:
+        """The spec's steps on a whole array, for any finite ``x``."""
         xs, ys = self._xa, self._ya
         i = np.clip(np.searchsorted(xs, x, side="right") - 1, 0, self._n - 2)
         xa, xb, ya, yb = xs[i], xs[i + 1], ys[i], ys[i + 1]
