@@ -128,7 +128,7 @@ def test_css_leaves_out_positions_css_would_imply() -> None:
 def test_python_stops_match_the_css_string() -> None:
     """linear_points takes fractions where CSS takes percentages."""
     assert linear_points([0, (0.5, 0.25, 0.75), 1]) == get("linear(0, 0.5 25% 75%, 1)")
-    assert get("LINEAR(0, 1)") == linear_points([0, 1])
+    assert get("LINEAR(0, 1)") == linear_points([0, 1]) == linear_points(np.array([0.0, 1.0]))
     assert get("linear") is easing.linear  # the keyword stays the built-in
 
 

@@ -16,8 +16,9 @@ work there and here. Parameters follow in parentheses. The families, as GSAP bui
   ``a = 1``) and ``elastic.inOut`` joins ``in`` and ``out`` halves. Defaults ``a = 1`` and
   ``p = 0.3``, but ``0.45`` for ``inOut``; an explicit ``p`` is used as given (no ×1.5
   stretch). ``a < 1`` is GSAP's "adjust the period": amplitude 1 and period ``p / a``;
-* ``expo``: since GSAP 3.13 a blend that lands exactly, ``in(t) = 2^(10(t − 1))·t + t⁶(1 − t)``
-  (Penner's ``2^(10(t − 1))``, tweenlib's ``in_expo``, differs by up to 0.0079);
+* ``expo``: GSAP 3.14 and 3.15 (checked) blend it so that it lands exactly,
+  ``in(t) = 2^(10(t − 1))·t + t⁶(1 − t)``; earlier 3.x releases used Penner's
+  ``2^(10(t − 1))`` (tweenlib's ``in_expo``), which differs by up to 0.0079;
 * ``steps(n)``: ``⌊(n + 1)·t⌋ / n`` capped at 1: n + 1 plateaus from 0 to 1, which is CSS
   ``steps(n + 1, jump-none)``. :func:`tweenlib.easing.get` reads the string ``"steps(5)"``
   as CSS (``steps(5, jump-end)``); ask :func:`gsap` for GSAP's.

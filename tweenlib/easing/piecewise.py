@@ -172,11 +172,11 @@ def css_float(value: float) -> str:
     return text
 
 
-def linear_points(stops: Sequence[Stop]) -> PiecewiseLinear:
+def linear_points(stops: Sequence[Stop] | npt.NDArray[np.float64]) -> PiecewiseLinear:
     """The CSS ``linear()`` easing of ``stops`` (at least two).
 
     Each stop is an output number, or a tuple ``(output, position)`` or ``(output, start,
-    end)`` with positions as fractions of the duration (``0.75`` is CSS ``75%``); missing
+    end)`` (a 1-d array gives outputs only) with positions as fractions of the duration (``0.75`` is CSS ``75%``); missing
     positions follow the spec's rules (module docstring).
 
     >>> f = linear_points([0.0, (0.25, 0.75), 1.0])  # CSS linear(0, 0.25 75%, 1)
@@ -185,6 +185,8 @@ def linear_points(stops: Sequence[Stop]) -> PiecewiseLinear:
     >>> f(0.375), f(0.875)
     (0.125, 0.625)
     """
+    if isinstance(stops, np.ndarray) and stops.ndim == 1:
+        stops = stops.tolist()  # outputs only, evenly spread
     if isinstance(stops, (str, bytes)) or not isinstance(stops, Sequence):
         raise TypeError(f"stops must be a sequence of stops, got {_short(stops)}")
     parsed: list[tuple[float, list[float]]] = []
