@@ -176,8 +176,8 @@ def linear_points(stops: Sequence[Stop] | npt.NDArray[np.float64]) -> PiecewiseL
     """The CSS ``linear()`` easing of ``stops`` (at least two).
 
     Each stop is an output number, or a tuple ``(output, position)`` or ``(output, start,
-    end)`` (a 1-d array gives outputs only) with positions as fractions of the duration (``0.75`` is CSS ``75%``); missing
-    positions follow the spec's rules (module docstring).
+    end)`` with positions as fractions of the duration (``0.75`` is CSS ``75%``); a 1-d array
+    gives outputs only. Missing positions follow the spec's rules (module docstring).
 
     >>> f = linear_points([0.0, (0.25, 0.75), 1.0])  # CSS linear(0, 0.25 75%, 1)
     >>> f.points
