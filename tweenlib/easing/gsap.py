@@ -26,7 +26,8 @@ work there and here. Parameters follow in parentheses. The families, as GSAP bui
 Direction rules as GSAP's ``_insertEase``: ``out(t) = 1 − in(1 − t)`` and ``inOut`` is
 ``in(2t)/2`` then ``1 − in(2 − 2t)/2``. Where a GSAP ease is a tweenlib built-in (power,
 sine, circ, bounce, back.in/out and elastic with the defaults) the built-in itself is
-returned, with its fast kernels.
+returned, with its fast kernels. GSAP's plugins (EasePack's ``rough``, ``slow``,
+``expoScale``; ``CustomEase``) are not included.
 """
 
 from __future__ import annotations
