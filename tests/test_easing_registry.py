@@ -5,8 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tests.helpers import numpy_calls
 from tweenlib import easing
 from tweenlib.easing import get
+from tweenlib.easing.dotween import dotween_names
+from tweenlib.easing.godot import godot_names
+from tweenlib.easing.gsap import gsap_names
 
 
 @pytest.mark.parametrize(
@@ -158,3 +162,17 @@ def test_non_strings_are_refused_naming_the_forms() -> None:
     """An int is neither a name, a pair nor a callable."""
     with pytest.raises(TypeError, match=r"spec must be an easing name, .*Godot \(trans, ease\)"):
         get(3)
+
+
+def test_the_scalar_path_of_every_ecosystems_easing_makes_no_numpy_call() -> None:
+    """GSAP, DOTween, Godot and linear() easings evaluate a float in pure Python."""
+    made = [get(n) for n in (*gsap_names(), *dotween_names(), *godot_names())]
+    made += [get("back.inOut(1.2)"), get("elastic.in(2, 0.4)"), easing.dotween("OutBack", 2.5)]
+    made += [get("linear(0, 0.5 25% 75%, 1)"), easing.linear_from(easing.out_cubic, 0.01)]
+
+    def evaluate() -> None:
+        for f in made:
+            for t in (0.1, 0.5, 0.9):
+                assert type(f(t)) is float
+
+    assert numpy_calls(evaluate) == []

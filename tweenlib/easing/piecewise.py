@@ -55,22 +55,32 @@ class PiecewiseLinear:
     when it was made from a motion (a spring), else None.
     """
 
-    __slots__ = ("_interp", "_n", "_xa", "_xs", "_ya", "_ys", "duration", "points")
+    __slots__ = ("_duration", "_interp", "_n", "_points", "_xa", "_xs", "_ya", "_ys")
 
     def __init__(
         self, points: Iterable[tuple[float, float]], duration: float | None = None
     ) -> None:
-        self.points = tuple((float(x), float(y)) for x, y in points)
-        self._xs = [x for x, _ in self.points]
-        self._ys = [y for _, y in self.points]
+        self._points = tuple((float(x), float(y)) for x, y in points)
+        self._xs = [x for x, _ in self._points]
+        self._ys = [y for _, y in self._points]
         self._xa, self._ya = np.array(self._xs), np.array(self._ys)
-        self._n = len(self.points)
-        self.duration = duration
+        self._n = len(self._points)
+        self._duration = duration
         # np.interp is one C loop and the same lerp (rounded in another order, within 1e-15)
         # where no input repeats or nearly so (its slope (yb − ya)/(xb − xa) must not
         # overflow) and the points cover [0, 1], so nothing extrapolates.
         gaps = np.diff(self._xa)
         self._interp = bool(gaps.min() > 1e-9 and self._xs[0] <= 0.0 <= 1.0 <= self._xs[-1])
+
+    @property
+    def points(self) -> tuple[tuple[float, float], ...]:
+        """The ``(input, output)`` points, inputs non-decreasing."""
+        return self._points
+
+    @property
+    def duration(self) -> float | None:
+        """Seconds the curve spans when made from a motion by ``linear_from``, else None."""
+        return self._duration
 
     @overload
     def __call__(self, t: float, /) -> float: ...
