@@ -7,9 +7,9 @@ keep the fewest points whose straight segments stay within an error, and write t
 Method: the curve is sampled on a uniform grid of ``N`` intervals and simplified by
 Ramer–Douglas–Peucker (U. Ramer 1972; D. Douglas and T. Peucker 1973) with the **vertical**
 deviation ``|f(t) − segment(t)|`` (the output error at the same time, which is what an easing
-is judged by, rather than RDP's usual perpendicular distance) and tolerance
-``max_error / 2``. The result is then checked against the curve at the midpoints of the grid
-as well; while that check fails ``N`` doubles (up to 2¹⁶). Points are rounded to the fewest
+is judged by, rather than RDP's usual perpendicular distance) and tolerance ``0.9``, ``0.7``
+or ``0.5·max_error``, the loosest whose result passes a check against the curve at the
+midpoints of the grid as well; while even ``0.5`` fails, ``N`` doubles (up to 2¹⁶). Points are rounded to the fewest
 decimals that still pass both checks, so :meth:`~tweenlib.easing.PiecewiseLinear.css` is
 short. The guarantee is ``|f(t) − L(t)| ≤ max_error`` at the ``2N + 1`` checked times.
 
@@ -38,6 +38,9 @@ from tweenlib.easing.piecewise import PiecewiseLinear
 __all__ = ["SteppedMotion", "linear_from"]
 
 _MAX_INTERVALS = 1 << 16
+#: RDP tolerances tried, as shares of max_error, loosest first: the loosest that passes the
+#: check (at the grid's midpoints too, and after rounding) keeps the fewest points.
+_SHARES = (0.9, 0.7, 0.5)
 _SETTLE_STEP = 1.0 / 240.0
 _SETTLE_LIMIT = 3600.0
 
@@ -109,17 +112,21 @@ def linear_from(
 def _fit(
     x: FloatArray, y: FloatArray, x_check: FloatArray, y_check: FloatArray, tol: float
 ) -> list[tuple[float, float]] | None:
-    """The RDP points, rounded as far as the check allows, or None if it fails unrounded."""
-    keep = _simplify(x, y, 0.5 * tol)
-    kx, ky = x[keep], y[keep]
-    if _error(kx, ky, x_check, y_check) > tol:
-        return None
-    digits = max(1, math.ceil(math.log10(4.0 / tol)))
-    for d in range(digits, 18):
-        rx, ry = np.round(kx, d + 2), np.round(ky, d)
-        if np.all(np.diff(rx) > 0.0) and _error(rx, ry, x_check, y_check) <= tol:
-            return list(zip(rx.tolist(), ry.tolist(), strict=True))
-    return list(zip(kx.tolist(), ky.tolist(), strict=True))
+    """The RDP points of the loosest tolerance that passes the check, rounded as far as the
+    check allows; None if even ``tol / 2`` fails (the grid is too coarse)."""
+    for share in _SHARES:
+        keep = _simplify(x, y, share * tol)
+        kx, ky = x[keep], y[keep]
+        if _error(kx, ky, x_check, y_check) > tol:
+            continue
+        digits = max(1, math.ceil(math.log10(4.0 / tol)))
+        for d in range(digits, 18):
+            rx, ry = np.round(kx, d + 2), np.round(ky, d)
+            if np.all(np.diff(rx) > 0.0) and _error(rx, ry, x_check, y_check) <= tol:
+                return list(zip(rx.tolist(), ry.tolist(), strict=True))
+        if share == _SHARES[-1]:
+            return list(zip(kx.tolist(), ky.tolist(), strict=True))
+    return None
 
 
 def _simplify(x: FloatArray, y: FloatArray, tol: float) -> list[int]:
