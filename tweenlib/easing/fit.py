@@ -11,7 +11,8 @@ is judged by, rather than RDP's usual perpendicular distance) and tolerance ``0.
 or ``0.5·max_error``, the loosest whose result passes a check against the curve at the
 midpoints of the grid as well; while even ``0.5`` fails, ``N`` doubles (up to 2¹⁶). Points
 are rounded to the fewest decimals that still pass both checks, so
-:meth:`~tweenlib.easing.PiecewiseLinear.css` is short. The guarantee is ``|f(t) − L(t)| ≤ max_error`` at the ``2N + 1`` checked times.
+:meth:`~tweenlib.easing.PiecewiseLinear.css` is short. The guarantee is
+``|f(t) − L(t)| ≤ max_error`` at the ``2N + 1`` checked times.
 
 A motion (``tweenlib.motion.Spring`` or anything with ``value``, ``target``, ``update(dt)``
 and ``at_rest(tolerance)``) is copied (``copy.copy``; the one passed in is not stepped) and
