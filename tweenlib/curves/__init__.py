@@ -26,6 +26,8 @@ from tweenlib.curves.bezier import (
 from tweenlib.curves.bspline import BSpline
 from tweenlib.curves.cardinal import Cardinal, CatmullRom, KochanekBartels
 from tweenlib.curves.hermite import CubicHermite, HermiteSpline
+from tweenlib.curves.monotone import MonotoneCubic
+from tweenlib.curves.natural import NaturalCubic
 
 __all__ = [
     "BSpline",
@@ -39,6 +41,8 @@ __all__ = [
     "HermiteSpline",
     "KochanekBartels",
     "LinearBezier",
+    "MonotoneCubic",
+    "NaturalCubic",
     "QuadraticBezier",
     "Spline",
     "bezier_curve",
