@@ -65,11 +65,11 @@ def _fritsch_carlson(delta: FloatArray, h: FloatArray) -> FloatArray:
     flat = delta == 0.0
     m[:-1][flat] = 0.0
     m[1:][flat] = 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         alpha = np.where(flat, 0.0, m[:-1] / delta)
         beta = np.where(flat, 0.0, m[1:] / delta)
-    r2 = alpha * alpha + beta * beta
-    tau = np.where(r2 > 9.0, 3.0 / np.sqrt(np.where(r2 > 9.0, r2, 1.0)), 1.0)
+        r = np.hypot(alpha, beta)  # √(α² + β²) without overflowing for a tiny secant
+        tau = np.where(r > 3.0, 3.0 / r, 1.0)
     scale = np.ones_like(m)
     scale[:-1] = tau
     np.minimum(scale[1:], tau, out=scale[1:])
