@@ -28,6 +28,7 @@ from tweenlib.curves.cardinal import Cardinal, CatmullRom, KochanekBartels
 from tweenlib.curves.hermite import CubicHermite, HermiteSpline
 from tweenlib.curves.monotone import MonotoneCubic
 from tweenlib.curves.natural import NaturalCubic
+from tweenlib.curves.parametric import ParametricCurve
 
 __all__ = [
     "BSpline",
@@ -43,6 +44,7 @@ __all__ = [
     "LinearBezier",
     "MonotoneCubic",
     "NaturalCubic",
+    "ParametricCurve",
     "QuadraticBezier",
     "Spline",
     "bezier_curve",
