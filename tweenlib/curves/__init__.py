@@ -28,9 +28,12 @@ from tweenlib.curves.cardinal import Cardinal, CatmullRom, KochanekBartels
 from tweenlib.curves.hermite import CubicHermite, HermiteSpline
 from tweenlib.curves.monotone import MonotoneCubic
 from tweenlib.curves.natural import NaturalCubic
+from tweenlib.curves.nurbs import NURBS
 from tweenlib.curves.parametric import ParametricCurve
+from tweenlib.curves.rational import RationalBezier, RationalCurve
 
 __all__ = [
+    "NURBS",
     "BSpline",
     "Bezier",
     "BezierSpline",
@@ -46,6 +49,8 @@ __all__ = [
     "NaturalCubic",
     "ParametricCurve",
     "QuadraticBezier",
+    "RationalBezier",
+    "RationalCurve",
     "Spline",
     "bezier_curve",
 ]
