@@ -127,10 +127,10 @@ class SpeedArc:
 
     def invert(self, s: float) -> tuple[int, float]:
         """``(segment, u)`` at arc length ``s`` in ``[0, length]`` (pure Python)."""
+        if s <= 0.0:  # first: a curve of zero length stays at its start
+            return 0, 0.0
         if s >= self.length:
             return len(self._first) - 2, 1.0
-        if s <= 0.0:
-            return 0, 0.0
         cum = self._cum_list
         j = min(bisect.bisect_right(cum, s) - 1, len(self._rows) - 1)
         i, a, h = self._rows[j]
@@ -196,7 +196,7 @@ class SpeedArc:
             step = np.where(inside, nxt, 0.5 * (lo[rows] + hi[rows]))
             x[rows] = np.where(done, x[rows], step)
             todo[rows] = ~done & (hi[rows] - lo[rows] > 1e-16)
-        end = s >= self.length
+        end = (s >= self.length) & (s > 0.0)
         start = s <= 0.0
         i = i.copy()
         i[end], x[end] = len(self._first) - 2, 1.0

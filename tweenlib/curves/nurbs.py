@@ -103,9 +103,12 @@ class NURBS(RationalCurve):
         wm = math.cos(step / 2)
         pts: list[tuple[float, float]] = []
         weights: list[float] = []
+        full = abs(sweep) >= 2.0 * math.pi * (1.0 - 1e-15)
         for j in range(k + 1):
             th = a0 + j * step if j < k else a1
             pts.append((c[0] + radius * math.cos(th), c[1] + radius * math.sin(th)))
+            if full and j == k:
+                pts[-1] = pts[0]  # a full turn closes exactly
             weights.append(1.0)
             if j < k:
                 mid = th + step / 2

@@ -60,7 +60,7 @@ def check_weights(weights: Any, n: int) -> FloatArray:
         raise ValueError(f"weights needs one value per control point: {n}, got {w.size}")
     if (w <= 0.0).any():
         i = int(np.flatnonzero(w <= 0.0)[0])
-        raise ValueError(f"weights must be > 0, got weights[{i}] = {w[i]!r}")
+        raise ValueError(f"weights must be > 0, got weights[{i}] = {float(w[i])!r}")
     return w
 
 
