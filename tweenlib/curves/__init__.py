@@ -30,6 +30,7 @@ from tweenlib.curves.monotone import MonotoneCubic
 from tweenlib.curves.natural import NaturalCubic
 from tweenlib.curves.nurbs import NURBS
 from tweenlib.curves.parametric import ParametricCurve
+from tweenlib.curves.quaternion import QuaternionSpline
 from tweenlib.curves.rational import RationalBezier, RationalCurve
 
 __all__ = [
@@ -49,6 +50,7 @@ __all__ = [
     "NaturalCubic",
     "ParametricCurve",
     "QuadraticBezier",
+    "QuaternionSpline",
     "RationalBezier",
     "RationalCurve",
     "Spline",
