@@ -60,18 +60,23 @@ def solve_tridiagonal(
     ...                   np.array([[3.0], [3.0]])).ravel().tolist()
     [1.0, 1.0]
     """
-    n = diag.size
-    c = np.empty(n)
-    d = np.empty_like(rhs)
-    c[0] = sup[0] / diag[0]
-    d[0] = rhs[0] / diag[0]
+    # Pure Python on lists: for the sizes of a keyframe spline this is several times faster
+    # than a loop of small numpy operations (and the recurrence cannot be vectorised).
+    a, b, c = sub.tolist(), diag.tolist(), sup.tolist()
+    d = rhs.tolist()
+    n, dim = len(b), rhs.shape[1]
+    cp = [0.0] * n
+    cp[0] = c[0] / b[0]
+    d[0] = [x / b[0] for x in d[0]]
     for i in range(1, n):
-        denom = diag[i] - sub[i] * c[i - 1]
-        c[i] = sup[i] / denom if i < n - 1 else 0.0
-        d[i] = (rhs[i] - sub[i] * d[i - 1]) / denom
+        denom = b[i] - a[i] * cp[i - 1]
+        cp[i] = c[i] / denom if i < n - 1 else 0.0
+        prev = d[i - 1]
+        d[i] = [(d[i][k] - a[i] * prev[k]) / denom for k in range(dim)]
     for i in range(n - 2, -1, -1):
-        d[i] -= c[i] * d[i + 1]
-    return d
+        nxt = d[i + 1]
+        d[i] = [d[i][k] - cp[i] * nxt[k] for k in range(dim)]
+    return np.array(d, dtype=np.float64).reshape(n, dim)
 
 
 def _solve_cyclic(

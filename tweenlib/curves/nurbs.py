@@ -31,7 +31,6 @@ import numpy as np
 
 from tweenlib._validate import positive, real
 from tweenlib.curves._input import as_point, as_points, read_only
-from tweenlib.curves._poly import power_from_bezier
 from tweenlib.curves.bspline import BSpline
 from tweenlib.curves.rational import RationalCurve, check_weights
 from tweenlib.typing import FloatArray
@@ -66,17 +65,17 @@ class NURBS(RationalCurve):
         pts = as_points("control_points", control_points)
         w = check_weights(weights, pts.shape[0])
         homog = BSpline(np.column_stack([pts * w[:, None], w]), degree, knots, clamped=clamped)
-        ctrl = np.array([seg.points for seg in homog.to_bezier()])  # (n_seg, p + 1, dim + 1)
-        cart = ctrl[:, :, :-1] / ctrl[:, :, -1:]
+        joins = homog.knots  # the exact homogeneous join points, n_seg + 1
+        cart = joins[:, :-1] / joins[:, -1:]
         # clamped ends land on the first and last control point: keep those bits exactly
-        starts, ends = cart[:, 0].copy(), cart[:, -1].copy()
+        starts, ends = cart[:-1].copy(), cart[1:].copy()
         kv = homog.knot_vector
         p = homog.degree
         if np.all(kv[: p + 1] == kv[0]):
             starts[0] = pts[0]
         if np.all(kv[-p - 1 :] == kv[-1]):
             ends[-1] = pts[-1]
-        self._init_rational(power_from_bezier(ctrl), starts, ends)
+        self._init_rational(homog.coefficients, starts, ends)
         self._homog, self._pts, self._w = homog, read_only(pts), read_only(w)
 
     # -- exact conics ------------------------------------------------------------------------

@@ -117,7 +117,18 @@ class QuaternionSpline:
     ``q(spline_t)`` / ``evaluate`` give a tuple for a float, ``(..., 4)`` rows for an array.
     """
 
-    __slots__ = ("_cum", "_cum_list", "_inner", "_method", "_n", "_q", "_speed", "_times")
+    __slots__ = (
+        "_cum",
+        "_cum_list",
+        "_inner",
+        "_inner_rows",
+        "_method",
+        "_n",
+        "_q",
+        "_q_rows",
+        "_speed",
+        "_times",
+    )
 
     def __init__(
         self,
@@ -146,8 +157,10 @@ class QuaternionSpline:
         self._n, self._times, self._method = count - 1, tk, method
         self._speed = bool(constant_speed)
         self._inner = self._prepare(bool(closed), n)
-        self._cum = self._angle_table()
-        self._cum_list: list[float] = self._cum.tolist()
+        self._q_rows = q
+        self._inner_rows = (np.array(self._inner[0]), np.array(self._inner[1]))
+        self._cum: FloatArray | None = None  # the angle table: built on first use
+        self._cum_list: list[float] = []
 
     # -- construction ------------------------------------------------------------------------
     def _neighbours(self, closed: bool, n: int) -> tuple[list[Quat], list[float]]:
@@ -200,14 +213,14 @@ class QuaternionSpline:
 
     def _seg_batch(self, idx: Any, u: FloatArray) -> FloatArray:
         if self._method == "squad":
-            q, s = np.array(self._q), np.array(self._inner[0])
+            q, s = self._q_rows, self._inner_rows[0]
             out = arc_rows(
                 arc_rows(q[idx], q[idx + 1], u),
                 arc_rows(s[idx], s[idx + 1], u),
                 2.0 * u * (1.0 - u),
             )
         else:
-            P, T = np.array(self._inner[0]), np.array(self._inner[1])
+            P, T = self._inner_rows
             t0, t1, t2, t3 = T[idx], T[idx + 1], T[idx + 2], T[idx + 3]
             tau = t1 + u * (t2 - t1)
             a1 = arc_rows(P[idx], P[idx + 1], (tau - t0) / (t1 - t0))
@@ -216,7 +229,7 @@ class QuaternionSpline:
             b1 = arc_rows(a1, a2, (tau - t0) / (t2 - t0))
             b2 = arc_rows(a2, a3, (tau - t1) / (t3 - t1))
             out = arc_rows(b1, b2, u)
-        keys = np.array(self._q)
+        keys = self._q_rows
         for k, shift in ((0.0, 0), (1.0, 1)):  # the keys themselves, exactly
             hit = u == k
             out[hit] = keys[idx[hit] + shift]
@@ -283,7 +296,14 @@ class QuaternionSpline:
     @property
     def angle(self) -> float:
         """Total rotation angle swept from the first key to the last (radians)."""
-        return self._cum_list[-1]
+        return self._table()[-1]
+
+    def _table(self) -> list[float]:
+        """The running angles (built on first use, then kept)."""
+        if self._cum is None:
+            self._cum = self._angle_table()
+            self._cum_list = self._cum.tolist()
+        return self._cum_list
 
     def _angle_table(self) -> FloatArray:
         """Running angle at the ``SAMPLES`` points of every segment: each interval's angle
@@ -297,7 +317,7 @@ class QuaternionSpline:
         """The ``spline_t`` after turning through ``angle`` in [0, :attr:`angle`] (float or
         array): the sample interval by binary search, then secant steps on the chord angle
         from the interval's start."""
-        total = self._cum_list[-1]
+        total = self._table()[-1]
         if isinstance(angle, np.ndarray):
             a = finite_array("angle", angle).ravel()
             bad = (a < -1e-9 * total) | (a > total * (1 + 1e-9))
@@ -332,6 +352,8 @@ class QuaternionSpline:
 
     def _invert_batch(self, a: FloatArray) -> FloatArray:
         """:meth:`_invert` on an array: the same steps, whole-array."""
+        self._table()
+        assert self._cum is not None
         cum = self._cum
         k = np.minimum(np.searchsorted(cum, a, side="right") - 1, cum.size - 2)
         lo, hi = k / SAMPLES, (k + 1) / SAMPLES
