@@ -66,8 +66,8 @@ class KeyTimes:
         if (steps <= 0.0).any():
             i = int(np.flatnonzero(steps <= 0.0)[0])
             raise ValueError(
-                f"{name} must be strictly increasing, got {name}[{i}] = {arr[i]!r} and "
-                f"{name}[{i + 1}] = {arr[i + 1]!r}"
+                f"{name} must be strictly increasing, got {name}[{i}] = {float(arr[i])!r} "
+                f"and {name}[{i + 1}] = {float(arr[i + 1])!r}"
             )
         self._arr, self._h = read_only(arr), read_only(steps)
         self._list: list[float] = arr.tolist()

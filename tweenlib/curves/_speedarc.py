@@ -5,7 +5,8 @@ The power-basis curves have :mod:`tweenlib.curves.arclength`, which fits polynom
 ``|(N' − P w')/w|``) gets this simpler table instead. Length ``L = Σ_i ∫_0^1 |P_i'(u)| du``
 by 10-point Gauss–Legendre on sub-intervals chosen adaptively: each segment starts as
 ``MIN_SPLIT`` equal pieces and a piece is halved until the whole-piece rule and the sum of
-its two halves agree to ``REL_TOL · L``. Then
+its two halves agree to ``REL_TOL · L`` (at most ``MAX_DEPTH`` halvings and ``MAX_PIECES``
+pieces a segment, so rounding noise cannot make it run away). Then
 
 - ``distance(i, u)`` = the running total before the piece holding ``u`` plus the 10-point
   rule on ``[a, u]`` (a sub-piece of an accepted piece, so as accurate);
@@ -36,6 +37,8 @@ REL_TOL = 1e-14
 NEWTON_TOL = 1e-13
 MIN_SPLIT = 8
 MAX_DEPTH = 40
+#: Most pieces per segment the subdivision may make.
+MAX_PIECES = 4096
 MAX_ITER = 60
 
 #: ``speed_batch(segments, u) -> speeds`` and ``speed_scalar(segment, u) -> speed``.
@@ -83,12 +86,17 @@ class SpeedArc:
         whole = self._rule(speed, seg, a, b)
         tol = REL_TOL * float(whole.sum())
         parts: list[tuple[Any, ...]] = []
+        budget = MAX_PIECES * n
         for depth in range(MAX_DEPTH):
             if seg.size == 0:
                 break
             m = 0.5 * (a + b)
             left, right = self._rule(speed, seg, a, m), self._rule(speed, seg, m, b)
-            ok = (np.abs(whole - (left + right)) <= tol) | (depth == MAX_DEPTH - 1)
+            # rounding noise can keep a few pieces from ever agreeing: the depth and the
+            # number of pieces are capped (then they are kept as they are)
+            last = depth == MAX_DEPTH - 1 or 2 * seg.size > budget
+            ok = (np.abs(whole - (left + right)) <= tol) | last
+            budget -= 2 * int(ok.sum())
             parts += [(seg[ok], a[ok], left[ok]), (seg[ok], m[ok], right[ok])]
             keep = ~ok
             seg = np.concatenate([seg[keep], seg[keep]])

@@ -76,11 +76,11 @@ def _safe_slopes(Q: FloatArray, D: FloatArray) -> FloatArray:
 
 
 def _nonuniform(
-    Q: FloatArray, alpha: float, k: FloatArray, coeffs: tuple[FloatArray, ...]
+    Q: FloatArray, D: FloatArray, k: FloatArray, coeffs: tuple[FloatArray, ...]
 ) -> tuple[FloatArray, FloatArray]:
-    """Outgoing and incoming local velocities of the interior rows of ``Q`` (Barry–Goldman)."""
+    """Outgoing and incoming local velocities of the interior rows of ``Q`` (Barry–Goldman)
+    for the spacings ``D`` between consecutive rows of ``Q``."""
     a_out, b_out, a_in, b_in = coeffs
-    D = spacing(Q, alpha)
     slopes = _safe_slopes(Q, D)
     D0, D1, s0, s1 = D[:-1], D[1:], slopes[:-1], slopes[1:]
     total = D0 + D1
@@ -103,6 +103,7 @@ def kb_velocities(
     closed: bool = False,
     ends: str = "zero",
     end_velocities: tuple[FloatArray, FloatArray] | None = None,
+    spacings: FloatArray | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """Kochanek–Bartels ``(outgoing, incoming)`` velocities in local segment units.
 
@@ -111,7 +112,8 @@ def kb_velocities(
     ``incoming[i]`` arrives at ``P[i]`` at the end of segment ``i − 1``; formulas in
     :mod:`tweenlib.curves.cardinal`. Open splines: ``incoming[0] = outgoing[0]`` and
     ``outgoing[n−1] = incoming[n−1]`` (no segment uses them). Inputs are trusted (the
-    classes validate them).
+    classes validate them). ``spacings`` (the ``n − 1`` durations of the segments, ``n``
+    closed; from keyframe times) replace ``|chord|^alpha`` as the knot spacings.
 
     >>> P = np.array([[0.0], [1.0], [4.0]])
     >>> z = np.zeros(3)
@@ -121,10 +123,14 @@ def kb_velocities(
     """
     k, a_out, b_out, a_in, b_in = _coefficients(tension, continuity, bias)
     Q = _padded(P, closed)
-    if alpha == 0.0:
+    coeffs = (a_out, b_out, a_in, b_in)
+    if spacings is not None:  # the wrap (closed) or the phantoms' spacing beside them (open)
+        ends_pad = [spacings[-1:], spacings] if closed else [spacings[:1], spacings, spacings[-1:]]
+        out, inc = _nonuniform(Q, np.concatenate(ends_pad), k, coeffs)
+    elif alpha == 0.0:
         out, inc = _uniform(Q, k, a_out, b_out), _uniform(Q, k, a_in, b_in)
     else:
-        out, inc = _nonuniform(Q, alpha, k, (a_out, b_out, a_in, b_in))
+        out, inc = _nonuniform(Q, spacing(Q, alpha), k, coeffs)
     if not closed:
         _apply_ends(P, out, inc, ends, end_velocities)
     return out, inc

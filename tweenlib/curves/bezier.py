@@ -33,6 +33,7 @@ import numpy as np
 
 from tweenlib._validate import finite_array, real
 from tweenlib.curves._input import as_named_points, as_points, read_only
+from tweenlib.curves._keyframes import Keyframed, KeyTimes
 from tweenlib.curves._poly import power_from_bezier
 from tweenlib.curves.base import Curve, Spline
 from tweenlib.typing import FloatArray, PointLike
@@ -231,22 +232,26 @@ def bezier_curve(points: Any) -> Bezier:
     return _BY_DEGREE.get(pts.shape[0] - 1, Bezier)._from_points(pts)
 
 
-class BezierSpline(Spline):
+class BezierSpline(Keyframed, Spline):
     """A chain of Bezier segments of one degree sharing their knot points.
 
     ``BezierSpline(points, degree=3, closed=False)`` takes a flat list of control points
     (degree 1, 2 or 3): segment i uses ``points[degree*i : degree*i + degree + 1]``. A list of
     Bezier curves may be passed instead (their degree is used). See the module docstring for
-    :meth:`from_segments` and the subclass hook :meth:`_init_segments`.
+    :meth:`from_segments` and the subclass hook :meth:`_init_segments`. ``times`` (one per
+    knot point, strictly increasing) gives the knots keyframe times: ``at_time(τ)``
+    reaches knot ``i`` at ``times[i]``, moving through each segment's parameter linearly.
 
     >>> s = BezierSpline([(0, 0), (1, 1), (2, 0), (3, -1), (4, 0)], degree=2)
     >>> s.n_segments, s(1.0), s.continuity()
     (2, (2.0, 0.0), [1])
     """
 
-    __slots__ = ("_ctrl",)
+    __slots__ = ("_ctrl", "_keys")
 
-    def __init__(self, points: Any, degree: int | None = None, *, closed: bool = False) -> None:
+    def __init__(
+        self, points: Any, degree: int | None = None, *, closed: bool = False, times: Any = None
+    ) -> None:
         if isinstance(points, (str, bytes)) or not isinstance(points, (np.ndarray, Iterable)):
             raise TypeError(
                 f"points must be a sequence of points or of Bezier curves, got {points!r}"
@@ -258,11 +263,13 @@ class BezierSpline(Spline):
                     f"degree={degree!r} does not match the curves' degree {seq[0].degree}"
                 )
             self._init_segments(_stack_curves("points", seq), closed)
-            return
-        flat = points if seq is None else seq
-        self._init_segments(
-            _flat_to_segments(flat, 3 if degree is None else degree, closed), closed
-        )
+        else:
+            flat = points if seq is None else seq
+            self._init_segments(
+                _flat_to_segments(flat, 3 if degree is None else degree, closed), closed
+            )
+        if times is not None:
+            self._keys = KeyTimes("times", times, self._n + 1, bool(closed))
 
     @classmethod
     def from_segments(cls, ctrl: Any, *, closed: bool = False) -> BezierSpline:
@@ -293,6 +300,7 @@ class BezierSpline(Spline):
         _check_joins(arr, bool(closed))
         self._ctrl = read_only(arr)
         self._init_poly(power_from_bezier(arr), arr[:, -1], closed)
+        self._keys = KeyTimes.uniform(arr.shape[0] + 1, bool(closed))
 
     @property
     def control_points(self) -> FloatArray:

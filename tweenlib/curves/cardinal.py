@@ -55,6 +55,7 @@ import numpy as np
 
 from tweenlib._validate import _short, choice, finite_array, real
 from tweenlib.curves._input import as_point, as_points
+from tweenlib.curves._keyframes import KeyTimes
 from tweenlib.curves._tcb import ENDS, kb_velocities, spacing
 from tweenlib.curves.hermite import HermiteSpline
 from tweenlib.typing import FloatArray
@@ -156,6 +157,7 @@ class _CardinalFamily(HermiteSpline):
         closed: Any,
         ends: Any,
         end_velocities: Any,
+        times: Any = None,
     ) -> None:
         closed = bool(closed)
         P = points_array("points", points, 3 if closed else 2, type(self).__name__)
@@ -163,8 +165,20 @@ class _CardinalFamily(HermiteSpline):
         a = check_alpha(alpha)
         T, C, B = (per_point(k, v, n) for k, v in zip(_TCB, tcb, strict=True))
         ev = check_ends(ends, closed, end_velocities, P.shape[1])
-        out, inc = kb_velocities(P, T, C, B, alpha=a, closed=closed, ends=ends, end_velocities=ev)
-        self._init_hermite(P, out, inc, closed)  # all checks passed: now the object changes
+        keys, h = None, None
+        if times is not None:  # keyframe times set the spacings (as the splines' grid=)
+            if a != 0.0:
+                raise ValueError(
+                    f"times and alpha both set the knot spacing: give one, got alpha={alpha!r}"
+                )
+            keys = KeyTimes("times", times, n + 1 if closed else n, closed)
+            h = keys.widths
+            if ev is not None:  # given per unit of time: per unit of spline_t is h times it
+                ev = (ev[0] * h[0], ev[1] * h[-1])
+        out, inc = kb_velocities(
+            P, T, C, B, alpha=a, closed=closed, ends=ends, end_velocities=ev, spacings=h
+        )
+        self._init_hermite(P, out, inc, closed, keys)  # all checks passed: the object changes
         self._tension, self._continuity, self._bias = (tuple(x.tolist()) for x in (T, C, B))
         self._alpha, self._ends = a, str(ends)
 
@@ -238,8 +252,9 @@ class CatmullRom(_CardinalFamily):
         ends: str = "zero",
         *,
         end_velocities: Any = None,
+        times: Any = None,
     ) -> None:
-        self._build(points, (0.0, 0.0, 0.0), alpha, closed, ends, end_velocities)
+        self._build(points, (0.0, 0.0, 0.0), alpha, closed, ends, end_velocities, times)
 
     def __repr__(self) -> str:
         return f"CatmullRom({self._pts.tolist()!r}{self._options()})"
@@ -267,8 +282,9 @@ class Cardinal(_CardinalFamily):
         ends: str = "zero",
         *,
         end_velocities: Any = None,
+        times: Any = None,
     ) -> None:
-        self._build(points, (tension, 0.0, 0.0), alpha, closed, ends, end_velocities)
+        self._build(points, (tension, 0.0, 0.0), alpha, closed, ends, end_velocities, times)
 
     def __repr__(self) -> str:
         t = _one(self._tension)
@@ -303,8 +319,10 @@ class KochanekBartels(_CardinalFamily):
         ends: str = "zero",
         *,
         end_velocities: Any = None,
+        times: Any = None,
     ) -> None:
-        self._build(points, (tension, continuity, bias), alpha, closed, ends, end_velocities)
+        tcb = (tension, continuity, bias)
+        self._build(points, tcb, alpha, closed, ends, end_velocities, times)
 
     @property
     def continuity_values(self) -> tuple[float, ...]:

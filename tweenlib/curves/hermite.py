@@ -28,6 +28,7 @@ import numpy as np
 
 from tweenlib._validate import real
 from tweenlib.curves._input import as_named_points, as_points, read_only
+from tweenlib.curves._keyframes import Keyframed, KeyTimes
 from tweenlib.curves.base import Curve, Spline
 from tweenlib.curves.bezier import BezierSpline, CubicBezier
 from tweenlib.typing import FloatArray, PointLike
@@ -124,22 +125,38 @@ class CubicHermite(Curve):
         return left, right
 
 
-class HermiteSpline(Spline):
+class HermiteSpline(Keyframed, Spline):
     """A chain of cubic Hermite segments through ``points`` with given ``velocities``.
 
     ``velocities[i]`` is dP/d(spline_t) at ``points[i]`` (one spline_t unit per segment), so
-    the spline is C1 at every knot. See the module docstring for the subclass hooks.
+    the spline is C1 at every knot. With ``times`` (strictly increasing, one per point;
+    closed: one more, back at the first) the velocities are dP/d(time) instead, as scipy's
+    ``CubicHermiteSpline(times, points, velocities)``, and ``at_time(τ)`` passes each point
+    at its time (:mod:`tweenlib.curves._keyframes`). See the module docstring for the
+    subclass hooks.
 
     >>> s = HermiteSpline([(0, 0), (1, 1), (2, 0)], [(1, 0), (1, 0), (0, -1)])
     >>> s(1.0), s.velocity(1.0), s.continuity()
     ((1.0, 1.0), (1.0, 0.0), [1])
     """
 
-    __slots__ = ("_in", "_out", "_pts")
+    __slots__ = ("_in", "_keys", "_out", "_pts")
 
-    def __init__(self, points: Any, velocities: Any, *, closed: bool = False) -> None:
+    def __init__(
+        self, points: Any, velocities: Any, *, closed: bool = False, times: Any = None
+    ) -> None:
         vel = as_points("velocities", velocities)
-        self._init_hermite(points, vel, vel, closed)
+        if times is None:
+            self._init_hermite(points, vel, vel, closed)
+            return
+        n = len(as_points("points", points, 2))
+        keys = KeyTimes("times", times, n + 1 if closed else n, bool(closed))
+        if vel.shape[0] != n:
+            raise ValueError(f"velocities must have one vector per point: {n}, got {vel.shape[0]}")
+        h = keys.widths  # chain rule: per unit of spline_t = h × per unit of time
+        after = h if closed else np.append(h, h[-1])
+        before = np.roll(h, 1) if closed else np.insert(h, 0, h[0])
+        self._init_hermite(points, vel * after[:, None], vel * before[:, None], closed, keys)
 
     @classmethod
     def _from_tangents(
@@ -150,8 +167,17 @@ class HermiteSpline(Spline):
         HermiteSpline._init_hermite(obj, points, outgoing, incoming, closed)
         return obj
 
-    def _init_hermite(self, points: Any, outgoing: Any, incoming: Any, closed: bool) -> None:
-        """Protected initialiser; the argument contract is in the module docstring."""
+    def _init_hermite(
+        self,
+        points: Any,
+        outgoing: Any,
+        incoming: Any,
+        closed: bool,
+        keys: KeyTimes | None = None,
+    ) -> None:
+        """Protected initialiser; the argument contract is in the module docstring.
+
+        ``keys``: the knot times (default ``0, 1, …``: time is ``spline_t``)."""
         same = outgoing is incoming  # the public form: name the argument "velocities"
         pts = as_points("points", points, 2)
         out = as_points("outgoing", outgoing)
@@ -168,6 +194,7 @@ class HermiteSpline(Spline):
         coef = hermite_coefficients(pts[seg], out[seg], pts[nxt], inc[nxt])
         self._pts, self._out, self._in = read_only(pts), read_only(out), read_only(inc)
         self._init_poly(coef, pts[nxt], closed)
+        self._keys = keys if keys is not None else KeyTimes.uniform(seg.size + 1, bool(closed))
 
     @property
     def points(self) -> FloatArray:

@@ -47,7 +47,7 @@ import numpy as np
 
 from tweenlib._validate import choice
 from tweenlib.curves._input import as_points, read_only
-from tweenlib.curves._keyframes import Keyframed, KeyTimes
+from tweenlib.curves._keyframes import KeyTimes
 from tweenlib.curves.hermite import HermiteSpline
 from tweenlib.typing import FloatArray
 
@@ -107,7 +107,7 @@ def _pchip(delta: FloatArray, h: FloatArray) -> FloatArray:
     dp, dn = delta[:-1], delta[1:]
     w1, w2 = 2.0 * hn + hp, hn + 2.0 * hp
     same = dp * dn > 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         harmonic = (w1 + w2) / (w1 / dp + w2 / dn)
     m[1:-1] = np.where(same, harmonic, 0.0)
     for end, (d0, d1, h0, h1) in (
@@ -136,7 +136,7 @@ def monotone_slopes(y: FloatArray, times: FloatArray, method: str) -> FloatArray
     return _RULES[method](delta, h)
 
 
-class MonotoneCubic(Keyframed, HermiteSpline):
+class MonotoneCubic(HermiteSpline):
     """A cubic through keyframed ``values`` that never overshoots (see the module doc).
 
     ``values``: numbers (1-D keys) or points, each coordinate kept monotone on its own;
@@ -149,7 +149,7 @@ class MonotoneCubic(Keyframed, HermiteSpline):
     ((10.0,), ((0.0,), (10.0,)))
     """
 
-    __slots__ = ("_keys", "_method", "_slopes")
+    __slots__ = ("_method", "_slopes")
 
     def __init__(self, values: Any, *, times: Any = None, method: str = "fritsch-carlson") -> None:
         choice("method", method, METHODS)
@@ -160,8 +160,8 @@ class MonotoneCubic(Keyframed, HermiteSpline):
         h = keys.widths
         after = np.concatenate([h, h[-1:]])  # outgoing[n−1] is unused by an open spline
         before = np.concatenate([h[:1], h])  # and incoming[0]
-        self._init_hermite(P, m * after[:, None], m * before[:, None], False)
-        self._keys, self._method = keys, method
+        self._init_hermite(P, m * after[:, None], m * before[:, None], False, keys)
+        self._method = method
         self._slopes = read_only(m)
 
     @property

@@ -38,7 +38,7 @@ import numpy as np
 
 from tweenlib._validate import choice
 from tweenlib.curves._input import as_point, as_points, read_only
-from tweenlib.curves._keyframes import Keyframed, KeyTimes
+from tweenlib.curves._keyframes import KeyTimes
 from tweenlib.curves.hermite import HermiteSpline
 from tweenlib.typing import FloatArray
 
@@ -186,7 +186,7 @@ def _end_velocities(
     return out[0], out[1]
 
 
-class NaturalCubic(Keyframed, HermiteSpline):
+class NaturalCubic(HermiteSpline):
     """The C2 cubic spline through ``points`` (scipy ``CubicSpline``; see the module doc).
 
     ``times``: strictly increasing knot times, one per point (``closed``: one more, the time
@@ -203,7 +203,7 @@ class NaturalCubic(Keyframed, HermiteSpline):
     ((0.0,), (0.0,))
     """
 
-    __slots__ = ("_end_kinds", "_end_vel", "_keys", "_slopes")
+    __slots__ = ("_end_kinds", "_end_vel", "_slopes")
 
     def __init__(
         self,
@@ -243,8 +243,8 @@ class NaturalCubic(Keyframed, HermiteSpline):
         if not closed:
             seg_h[-1] = h[-1]  # outgoing[n−1] is unused by an open spline
         before = np.roll(seg_h, 1) if closed else np.concatenate([h[:1], h])
-        self._init_hermite(P, m * seg_h[:, None], m * before[:, None], closed)
-        self._keys, self._end_kinds, self._end_vel = keys, pair, vel
+        self._init_hermite(P, m * seg_h[:, None], m * before[:, None], closed, keys)
+        self._end_kinds, self._end_vel = pair, vel
         self._slopes = read_only(m)
 
     @property

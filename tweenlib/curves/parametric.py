@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from tweenlib._validate import positive, real
-from tweenlib.curves._keyframes import Keyframed, KeyTimes
+from tweenlib.curves._keyframes import KeyTimes
 from tweenlib.curves.hermite import HermiteSpline
 from tweenlib.typing import FloatArray
 
@@ -113,7 +113,7 @@ class _Sampler:
         return one_sided
 
 
-class ParametricCurve(Keyframed, HermiteSpline):
+class ParametricCurve(HermiteSpline):
     """A user's ``fn(t)`` on ``[t0, t1]`` as a fitted cubic spline (see the module doc).
 
     ``fn(t)`` returns a point (a number for 1-D); ``derivative(t)``, if given, its exact
@@ -126,7 +126,7 @@ class ParametricCurve(Keyframed, HermiteSpline):
     (8, (0.25, 0.5), 0.0)
     """
 
-    __slots__ = ("_derivative", "_fn", "_keys", "_max_error", "_tolerance")
+    __slots__ = ("_derivative", "_fn", "_max_error", "_tolerance")
 
     def __init__(
         self,
@@ -159,10 +159,9 @@ class ParametricCurve(Keyframed, HermiteSpline):
         keys = KeyTimes("times", times, len(times))
         h = keys.widths
         P, m = np.array(pts), np.array(slopes)
-        self._init_hermite(
-            P, m * np.append(h, h[-1])[:, None], m * np.insert(h, 0, h[0])[:, None], False
-        )
-        self._keys, self._fn, self._derivative = keys, fn, derivative
+        after, before = np.append(h, h[-1]), np.insert(h, 0, h[0])
+        self._init_hermite(P, m * after[:, None], m * before[:, None], False, keys)
+        self._fn, self._derivative = fn, derivative
         self._tolerance, self._max_error = tol, worst
 
     @staticmethod
