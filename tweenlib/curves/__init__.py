@@ -1,5 +1,8 @@
-"""Curves and splines: Bezier, Hermite, Catmull-Rom, Cardinal, Kochanek–Bartels and B-splines,
-with geometry and constant-speed arc length.
+"""Curves and splines: Bezier, Hermite, Catmull-Rom, Cardinal, Kochanek–Bartels, B-splines,
+natural and monotone cubics and any formula (``ParametricCurve``), with geometry and
+constant-speed arc length; rational curves (``RationalBezier``, ``NURBS``) with the same
+methods; ``QuaternionSpline`` for keyframed orientations. ``times=`` and ``at_time`` give the
+Hermite family and Bezier splines keyframe timing.
 
 Every type lowers to per-segment polynomials and shares one API (:mod:`.base`): call it (or
 ``curve``/``spline``/``point``/``evaluate``) at a float for a tuple (pure Python) or at an

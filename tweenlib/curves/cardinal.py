@@ -42,6 +42,12 @@ Open ends (``ends``): ``"zero"`` (zero velocity at the first and last point),
 and symmetrically at the end), ``"reflect"`` (phantom points ``2P0 − P1`` and
 ``2P[n−1] − P[n−2]`` fed to the same formula) and ``"clamped"`` (given ``end_velocities``).
 
+Keyframe times (``times``, one per point; closed: one more, back at the first): the
+spacings ``Δ_i`` become the durations ``τ_{i+1} − τ_i`` in the same Barry–Goldman blend (the
+``grid=`` of the ``splines`` package, tested against it), ``at_time(τ)`` passes each point
+at its time, and clamped ``end_velocities`` are then per unit of time. ``times`` and
+``alpha`` both choose the spacing, so only one may be given.
+
 The velocities are computed by the pure layer :mod:`tweenlib.curves._tcb` (arrays in,
 arrays out; :func:`kb_velocities`), validated here.
 """
