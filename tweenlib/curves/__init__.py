@@ -1,5 +1,8 @@
-"""Curves and splines: Bezier, Hermite, Catmull-Rom, Cardinal, Kochanek–Bartels and B-splines,
-with geometry and constant-speed arc length.
+"""Curves and splines: Bezier, Hermite, Catmull-Rom, Cardinal, Kochanek–Bartels, B-splines,
+natural and monotone cubics and any formula (``ParametricCurve``), with geometry and
+constant-speed arc length; rational curves (``RationalBezier``, ``NURBS``) with the same
+methods; ``QuaternionSpline`` for keyframed orientations. ``times=`` and ``at_time`` give the
+Hermite family and Bezier splines keyframe timing.
 
 Every type lowers to per-segment polynomials and shares one API (:mod:`.base`): call it (or
 ``curve``/``spline``/``point``/``evaluate``) at a float for a tuple (pure Python) or at an
@@ -26,8 +29,15 @@ from tweenlib.curves.bezier import (
 from tweenlib.curves.bspline import BSpline
 from tweenlib.curves.cardinal import Cardinal, CatmullRom, KochanekBartels
 from tweenlib.curves.hermite import CubicHermite, HermiteSpline
+from tweenlib.curves.monotone import MonotoneCubic
+from tweenlib.curves.natural import NaturalCubic
+from tweenlib.curves.nurbs import NURBS
+from tweenlib.curves.parametric import ParametricCurve
+from tweenlib.curves.quaternion import QuaternionSpline
+from tweenlib.curves.rational import RationalBezier, RationalCurve
 
 __all__ = [
+    "NURBS",
     "BSpline",
     "Bezier",
     "BezierSpline",
@@ -39,7 +49,13 @@ __all__ = [
     "HermiteSpline",
     "KochanekBartels",
     "LinearBezier",
+    "MonotoneCubic",
+    "NaturalCubic",
+    "ParametricCurve",
     "QuadraticBezier",
+    "QuaternionSpline",
+    "RationalBezier",
+    "RationalCurve",
     "Spline",
     "bezier_curve",
 ]
