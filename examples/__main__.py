@@ -4,7 +4,10 @@ Number keys 1-8 open a scene too; Esc in a scene returns to the list, Esc on the
 closing the window quits. Without a display (``has_display()`` false, or ``--headless``) it
 says so and renders every scene headless to ``out/gallery/NAME.png``, printing the paths.
 Each scene also runs alone: ``python -m examples.NAME``. ``--docs`` remakes the README
-pictures (``docs/images/NAME.png``, each scene at its chosen moment).
+pictures (``docs/images/NAME.png``, each scene at its chosen moment). ``--record DIR`` writes
+each scene as an animated image ``DIR/NAME.gif`` (``--format webp`` for WebP), four seconds
+from its start unless ``--frames``/``--dt`` say otherwise; it needs Pillow (the ``docs``
+extra).
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ from pathlib import Path
 import pygame
 
 from examples._assets import load_image
+from examples._record import FORMATS, RECORD_DT, RECORD_FRAMES, record
 from examples._scene import DIM, SIZE, TEXT, Scene, has_display, loop, open_display, save
 
 #: Scene modules in gallery order (``examples.NAME``, each with ``SCENE`` and ``main``).
@@ -42,6 +46,10 @@ DOC_SHOTS: dict[str, tuple[int, float]] = {
     "step_toward": (100, 1 / 30),
     "timeline": (100, 1 / 30),
 }
+
+#: Scenes recorded for fewer frames than ``RECORD_FRAMES`` (``--record`` without ``--frames``):
+#: ten thousand moving sprites compress badly, about 120 KiB a frame.
+RECORD_SHORTER: dict[str, int] = {"swarm": 30}
 
 ROOT = Path(__file__).resolve().parent.parent
 THUMBS = ROOT / "docs" / "images"
@@ -175,21 +183,55 @@ def render_all(out: Path, frames: int, dt: float, docs: bool = False) -> list[Pa
     return paths
 
 
+def record_all(out: Path, frames: int | None, dt: float, kind: str = "gif") -> list[Path]:
+    """Record every scene headless as ``out/NAME.gif`` (or ``.webp``), ``frames`` frames of ``dt``.
+
+    ``frames=None`` records ``RECORD_FRAMES`` (``RECORD_SHORTER`` for the scenes it names).
+    """
+    open_display(True)
+    paths = []
+    try:
+        for name in SCENES:
+            n = frames if frames is not None else RECORD_SHORTER.get(name, RECORD_FRAMES)
+            path = record(scene_class(name)(), out / f"{name}.{kind}", n, dt)
+            paths.append(path)
+            print(f"  {path} ({path.stat().st_size / 1024:.0f} KiB)")
+    finally:
+        pygame.display.quit()
+    return paths
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Open the gallery, or render every scene to PNGs when there is no display."""
     parser = argparse.ArgumentParser(description="tweenlib example gallery")
     parser.add_argument("--headless", action="store_true", help="render PNGs, no window")
-    parser.add_argument("--frames", type=int, default=90, help="frames per scene (headless)")
-    parser.add_argument("--dt", type=float, default=1 / 30, help="seconds per frame (headless)")
+    parser.add_argument(
+        "--frames", type=int, default=None, help="frames per scene (headless 90, --record 60)"
+    )
+    parser.add_argument(
+        "--dt", type=float, default=None, help="seconds per frame (headless 1/30, --record 1/15)"
+    )
     parser.add_argument("--out", type=Path, default=None, help="PNG folder (out/gallery)")
     parser.add_argument(
         "--docs", action="store_true", help="remake the README pictures in docs/images"
     )
+    parser.add_argument(
+        "--record", type=Path, default=None, metavar="DIR", help="write animated images to DIR"
+    )
+    parser.add_argument("--format", choices=FORMATS, default="gif", help="for --record")
     args = parser.parse_args(argv)
-    if args.frames < 1:
+    if args.frames is not None and args.frames < 1:
         parser.error(f"--frames must be >= 1, got {args.frames}")
-    if not args.dt > 0:
+    if args.dt is not None and not args.dt > 0:
         parser.error(f"--dt must be > 0, got {args.dt}")
+    if args.record is not None:
+        dt = RECORD_DT if args.dt is None else args.dt
+        frames = f"{args.frames or RECORD_FRAMES} frames of {dt:g} s"
+        print(f"recording {len(SCENES)} scenes ({frames}) as {args.format} to:")
+        record_all(args.record, args.frames, dt, args.format)
+        return 0
+    args.frames = 90 if args.frames is None else args.frames
+    args.dt = 1 / 30 if args.dt is None else args.dt
     if not (args.headless or args.docs) and has_display():
         return interactive()
     if not (args.headless or args.docs):

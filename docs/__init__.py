@@ -1,0 +1,1 @@
+"""The documentation site's build tools (``python -m docs.build``); not part of tweenlib."""
