@@ -405,3 +405,35 @@ def test_commands_run_as_modules(args: list[str], tmp_path: Path) -> None:
     if args[1] == "examples":
         assert "no display available" in done.stdout
         assert len(list(tmp_path.glob("*.png"))) == len(SCENES)
+
+
+def test_gallery_record_writes_an_animated_gif_per_scene(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """--record DIR --frames 3 writes DIR/NAME.gif with three changing frames for each scene."""
+    image = pytest.importorskip("PIL.Image", reason="--record needs Pillow (the docs extra)")
+    assert gallery_main(["--record", str(tmp_path), "--frames", "3", "--dt", "0.2"]) == 0
+    out = capsys.readouterr().out
+    for name in SCENES:
+        path = tmp_path / f"{name}.gif"
+        assert str(path) in out
+        with image.open(path) as gif:
+            assert gif.format == "GIF" and gif.size == (480, 300)
+            assert gif.n_frames == 3, "no frame may be merged away: each one moved"
+            assert gif.info["duration"] == 200
+
+
+def test_record_refuses_an_unknown_format(tmp_path: Path, screen: pygame.Surface) -> None:
+    """record() names the path when its suffix is neither .gif nor .webp."""
+    from examples._record import record
+    from examples.blending import SCENE
+
+    with pytest.raises(ValueError, match=r"path must end in \.gif or \.webp, got '.*x\.png'"):
+        record(SCENE(), tmp_path / "x.png", 2, 0.1)
+
+
+def test_gallery_record_format_choice_is_checked() -> None:
+    """--format bmp is refused by the parser (exit status 2)."""
+    with pytest.raises(SystemExit) as info:
+        gallery_main(["--record", "out", "--format", "bmp"])
+    assert info.value.code == 2
