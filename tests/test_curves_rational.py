@@ -114,11 +114,13 @@ def test_scalar_and_batch_paths_agree(data: Any, t: float) -> None:
 @settings(max_examples=30, deadline=None)
 @given(rational(), unit)
 def test_t_at_distance_inverts_distance_at(data: Any, frac: float) -> None:
-    """distance_at(t_at_distance(s)) = s to 1e-12 of the length."""
+    """distance_at(t_at_distance(s)) = s to 1e-12 of the length (or of the coordinates'
+    size, for a curve that is a point: its length is then rounding noise of that size)."""
     P, w = data
     c = RationalBezier(P, w)
     s = frac * c.length
-    assert abs(c.distance_at(c.t_at_distance(s)) - s) <= 1e-12 * max(c.length, 1e-300) + 1e-300
+    scale = max(c.length, float(np.abs(P).max()), 1e-300)
+    assert abs(c.distance_at(c.t_at_distance(s)) - s) <= 1e-12 * scale
 
 
 @settings(max_examples=30, deadline=None)

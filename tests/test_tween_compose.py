@@ -256,3 +256,21 @@ def test_a_forever_child_cannot_sit_inside_a_repeating_parent() -> None:
     """A forever child makes its parent endless, so the parent cannot also repeat."""
     with pytest.raises(ValueError, match="repeat must be 0 for an endless cycle"):
         Sequence(Wait(1.0), Tween(0, 1, 1.0, repeat=-1), repeat=-1)
+
+
+@pytest.mark.parametrize("frames", [1, 7, 100])
+def test_a_step_whose_offset_rounds_still_completes(frames: int) -> None:
+    """0.2 + 0.1 lays the last step at 0.30000000000000004, so the sequence's end minus its
+    offset rounds below its duration: it must still reach its end and fire on_complete."""
+    log: list[str] = []
+    last = Tween(1.0, 0.0, 0.2, on_complete=lambda: log.append("last"))
+    seq = Sequence(
+        Tween(0.0, 1.0, 0.2, on_complete=lambda: log.append("first")),
+        Wait(0.1),
+        last,
+        on_complete=lambda: log.append("seq"),
+    )
+    for _ in range(frames):
+        seq.update(0.6 / frames)
+    assert log == ["first", "last", "seq"]
+    assert last.value == 0.0 and seq.done

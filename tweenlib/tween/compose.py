@@ -107,8 +107,11 @@ class Composite(Animation):
             if kid._killed or o > hi or o + kid._total < lo:
                 continue  # not reached yet, or wholly behind this span
             total = kid._total
-            a = min(max(s_from - o, 0.0), total)
-            b = min(max(s_to - o, 0.0), total)
+            end = o + total  # where the child ends on this clock (rounded as the cycle is)
+            # From there on the child is at its end: s − o can round just below its total
+            # (0.5 − 0.30000000000000004 < 0.2), which would never let it complete.
+            a = total if s_from >= end else min(max(s_from - o, 0.0), total)
+            b = total if s_to >= end else min(max(s_to - o, 0.0), total)
             kid._render(a, b, fwd, sink, k0 + ks * o, ks)
 
     def _enter_loop(self, k: int, fwd: bool, jumped: bool) -> None:
