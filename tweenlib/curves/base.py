@@ -31,7 +31,7 @@ import numpy as np
 
 from tweenlib._validate import END_DUST, finite_array, real, suggest
 from tweenlib.curves import continuity as joins
-from tweenlib.curves import geometry
+from tweenlib.curves import geometry, intersect, intersect_lines
 from tweenlib.curves._input import as_point, read_only
 from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.curves.arclength import ArcTable
@@ -422,6 +422,64 @@ class _Piecewise:
         if self._hull is None:
             self._hull = geometry.hull_boxes(self._poly.coefs[0])  # lazy, like the arc table
         return geometry.closest_segments(self._poly.coefs[0], self._poly.ends, q, self._hull)
+
+    # -- intersections, editing, offsets, frames: thin doors to their own modules ----------
+    def intersections(self, other: _Piecewise) -> list[tuple[float, float]]:
+        """Sorted ``(t_self, t_other)`` where this 2-D curve crosses or touches ``other``
+        (:mod:`tweenlib.curves.intersect`; tangencies included).
+
+        >>> from tweenlib.curves import QuadraticBezier
+        >>> QuadraticBezier((0, 0), (1, 2), (2, 0)).intersections(
+        ...     QuadraticBezier((0, 1), (1, -1), (2, 1)))
+        [(0.1464466094067262, 0.1464466094067262), (0.8535533905932737, 0.8535533905932737)]
+        """
+        if not isinstance(other, _Piecewise):
+            raise TypeError(f"other must be a Curve or Spline, got {other!r}")
+        intersect.check_planar("the curve", self)
+        intersect.check_planar("other", other)
+        return intersect.curve_curve(self, self._closed, other, other._closed)
+
+    def self_intersections(self) -> list[tuple[float, float]]:
+        """Sorted ``(t1, t2)``, ``t1 < t2``, where this 2-D curve crosses or touches itself.
+
+        >>> from tweenlib.curves import CubicBezier
+        >>> [(round(a, 12), round(b, 12)) for a, b in
+        ...  CubicBezier((0, 0), (2, 2), (-1, 2), (1, 0)).self_intersections()]
+        [(0.112701665379, 0.887298334621)]
+        """
+        intersect.check_planar("the curve", self)
+        return intersect.self_crossings(self, self._closed)
+
+    def intersect_line(self, p: Any, direction: Any) -> list[tuple[float, float]]:
+        """Sorted ``(t, s)``: this 2-D curve meets the line ``p + s·direction`` at ``t``.
+
+        >>> from tweenlib.curves import QuadraticBezier
+        >>> QuadraticBezier((-1, 1), (0, -1), (1, 1)).intersect_line((0, 0), (1, 0))
+        [(0.5, 0.0)]
+        """
+        intersect.check_planar("the curve", self)
+        return intersect_lines.curve_line(self, self._closed, p, direction)
+
+    def intersect_segment(self, a: Any, b: Any) -> list[tuple[float, float]]:
+        """Sorted ``(t, s)``: this 2-D curve meets the segment ``a + s·(b − a)``, s in [0, 1].
+
+        >>> from tweenlib.curves import LinearBezier
+        >>> LinearBezier((0, 0), (4, 0)).intersect_segment((1, -1), (1, 1))
+        [(0.25, 0.5)]
+        """
+        intersect.check_planar("the curve", self)
+        return intersect_lines.curve_line(self, self._closed, a, b, segment=True)
+
+    def intersect_circle(self, center: Any, r: float) -> list[tuple[float, float]]:
+        """Sorted ``(t, angle)``: this 2-D curve meets the circle at ``t``, at ``angle``
+        (radians, ``atan2``) round ``center``.
+
+        >>> from tweenlib.curves import LinearBezier
+        >>> LinearBezier((-2, 0), (2, 0)).intersect_circle((0, 0), 1)
+        [(0.25, 3.141592653589793), (0.75, 0.0)]
+        """
+        intersect.check_planar("the curve", self)
+        return intersect_lines.curve_circle(self, self._closed, center, r)
 
 
 class Curve(_Piecewise):
