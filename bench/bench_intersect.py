@@ -36,7 +36,9 @@ def run() -> str:
     for name, a, b in _pairs():
         pa = bezier.Curve(np.asfortranarray(a.points.T), a.degree)  # type: ignore[attr-defined]
         pb = bezier.Curve(np.asfortranarray(b.points.T), b.degree)  # type: ignore[attr-defined]
-        ours, theirs = interleaved(lambda a=a, b=b: a.intersections(b), lambda: pa.intersect(pb))
+        ours, theirs = interleaved(
+            lambda a=a, b=b: a.intersections(b), lambda pa=pa, pb=pb: pa.intersect(pb)
+        )
         rows.append((name, us(ours), us(theirs), ratio(ours, theirs)))
     return (
         table(("pair", "ours µs", "dhermes bezier µs", "ours / theirs"), rows)
