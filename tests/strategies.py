@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 from hypothesis import strategies as st
 
 from tweenlib.tween import Animation, Call, Parallel, Sequence, Timeline, Tween, Wait
@@ -24,6 +26,36 @@ def points(
 ) -> st.SearchStrategy[list[tuple[float, ...]]]:
     """Lists of ``dim``-dimensional points."""
     return st.lists(st.tuples(*[coord] * dim), min_size=min_size, max_size=max_size)
+
+
+@dataclass(frozen=True)
+class FarPoints:
+    """Points placed far from the origin: ``absolute`` (what a curve is built from, rounded
+    to its ulps there), ``shifted = absolute − offset`` (exact: Sterbenz), ``size`` (the
+    spread the points were drawn at) and ``offset``. An oracle evaluated on ``shifted``
+    works near the origin, so its derivatives carry rounding relative to ``size`` only."""
+
+    absolute: Any
+    shifted: Any
+    size: float
+    offset: float
+
+    def position_tol(self, rtol: float = 1e-12) -> float:
+        """Allowed position error: ``rtol × size`` plus the ulps of the absolute coordinates."""
+        return rtol * self.size + 4.0 * float(np.spacing(abs(self.offset) + 2.0 * self.size))
+
+
+@st.composite
+def far_points(draw: Any, n: int, dim: int = 2) -> FarPoints:
+    """``n`` points of spread 1e-6..1e6 at an offset of 0 or 1e7..1e9 (either sign)."""
+    size = 10.0 ** draw(st.floats(-6.0, 6.0))
+    offset = draw(
+        st.one_of(st.just(0.0), st.sampled_from([1e9, -1e9]), st.floats(1e7, 1e9))
+    ) * draw(st.sampled_from([1.0, -1.0]))
+    shape = st.tuples(*[st.floats(-1.0, 1.0, allow_subnormal=False)] * dim)
+    rel = np.array(draw(st.lists(shape, min_size=n, max_size=n)), dtype=np.float64) * size
+    absolute = rel + offset
+    return FarPoints(absolute, absolute - offset, size, offset)  # |rel| <= |offset| / 2
 
 
 #: A callback log: ``(event, name)`` in firing order.

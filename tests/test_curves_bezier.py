@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tests.strategies import unit
+from tests.strategies import far_points, unit
 from tweenlib.curves import (
     Bezier,
     BezierSpline,
@@ -244,3 +244,44 @@ def test_flat_points_may_be_any_iterable() -> None:
         BezierSpline([CubicBezier(*pts), (1, 1)])
     with pytest.raises(TypeError, match=r"points must be a sequence of points or of Bezier"):
         BezierSpline(5)
+
+
+def _check_far(curve: Any, oracle: Any, far: Any, t: Any, orders: int = 3) -> None:
+    """Positions (less the offset) and derivatives against an oracle on shifted points."""
+    got = curve(t) - far.offset
+    assert np.abs(got - oracle(t)).max() <= far.position_tol()
+    for r in range(1, orders):
+        ours = curve.velocity(t) if r == 1 else curve.acceleration(t)
+        assert np.abs(ours - oracle.derivative(r)(t)).max() <= 1e-12 * far.size * 4.0**r
+
+
+@given(st.integers(1, 5).flatmap(lambda n: far_points(n + 1)))
+def test_far_from_the_origin_derivatives_keep_the_curves_precision(far: Any) -> None:
+    """At offsets up to 1e9 a Bezier's derivatives match scipy's BPoly on shifted points to
+    1e-12 of its size (1e-6..1e6); positions to that plus the coordinates' ulps."""
+    from scipy.interpolate import BPoly
+
+    c = bezier_curve(far.absolute)
+    oracle = BPoly(far.shifted[:, None, :], [0.0, 1.0])
+    t = np.linspace(0.0, 1.0, 9)
+    _check_far(c, oracle, far, t)
+    _check_far(c.elevate(), oracle, far, t)
+    left, right = c.split(0.375)  # left(u) = c(0.375 u): velocities scale by 0.375
+    got = left.velocity(t) / 0.375, right.velocity(t) / 0.625
+    want = oracle.derivative(1)(0.375 * t), oracle.derivative(1)(0.375 + 0.625 * t)
+    for g, w in zip(got, want, strict=True):
+        assert np.abs(g - w).max() <= 4e-12 * far.size
+
+
+@given(far_points(7))
+def test_far_from_the_origin_spline_segments_keep_the_precision(far: Any) -> None:
+    """A cubic BezierSpline far out: spline and each of its segments match BPoly's pieces."""
+    from scipy.interpolate import BPoly
+
+    s = BezierSpline(far.absolute)
+    ctrl = np.stack([far.shifted[0:4], far.shifted[3:7]], axis=1)  # (k, m, dim)
+    oracle = BPoly(ctrl, [0.0, 1.0, 2.0])
+    _check_far(s, oracle, far, np.linspace(0.0, 2.0, 13))
+    seg = s.segments[1]
+    piece = BPoly(far.shifted[3:7, None, :], [0.0, 1.0])
+    _check_far(seg, piece, far, np.linspace(0.0, 1.0, 7))

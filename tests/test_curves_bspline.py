@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline as ScipyBSpline
 
-from tests.strategies import unit
+from tests.strategies import far_points, unit
 from tweenlib.curves._deboor import (
     basis_batch,
     bezier_controls,
@@ -353,3 +355,25 @@ def test_closed_nonuniform_is_the_periodic_spline(
     np.testing.assert_allclose(b.de_boor(x + T), b.de_boor(x), rtol=0, atol=1e-11 * scale)
     np.testing.assert_allclose(b(b.spline_param(x)), open_(x), rtol=0, atol=1e-11 * scale)
     assert eval(repr(b), {"BSpline": BSpline}).knot_vector.tolist() == b.knot_vector.tolist()
+
+
+@given(st.integers(1, 4).flatmap(lambda p: st.tuples(st.just(p), far_points(p + 4))))
+def test_far_from_the_origin_the_pieces_keep_the_precision(case: Any) -> None:
+    """At offsets up to 1e9, positions and derivatives per spline_t match scipy's BSpline
+    on the shifted control points to 1e-12 of the size (1e-6..1e6), open and clamped."""
+    p, far = case
+    for clamped in (False, True):
+        b = BSpline(far.absolute, p, clamped=clamped)
+        theirs = ScipyBSpline(b.knot_vector, far.shifted, p)
+        st_ = np.linspace(0.0, b.n_segments, 17)
+        x = b.knot_param(st_)
+        idx, _ = b.locate(st_)
+        start = idx.astype(np.float64)
+        width = (b.knot_param(start + 1.0) - b.knot_param(start))[:, None]
+        assert np.abs(b(st_) - far.offset - theirs(x)).max() <= far.position_tol()
+        for r in range(1, min(p, 2) + 1):
+            ours = b.velocity(st_) if r == 1 else b.acceleration(st_)
+            want = theirs.derivative(r)(x) * width**r
+            assert np.abs(ours - want).max() <= 1e-12 * far.size * 8.0**r
+        seg = b.segments[0]  # a piece keeps the spline's polynomial
+        assert np.abs(seg.velocity(0.5) - np.asarray(b.velocity(0.5))).max() == 0.0

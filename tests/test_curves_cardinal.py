@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import math
 import sys
+from typing import Any
 
 import numpy as np
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from tests.strategies import points, unit
+from tests.strategies import far_points, points, unit
 from tweenlib.curves.cardinal import kb_velocities, spacing
 
 small = st.floats(min_value=-1.0, max_value=1.0, allow_nan=False)
@@ -464,3 +465,56 @@ def test_centripetal_removes_the_uniform_cusp_and_loop() -> None:
     loop = [(0, 0), (1, 4), (1.2, 4), (3.2, 0)]
     assert _polyline_crosses_itself(CatmullRom(loop)(t))
     assert not _polyline_crosses_itself(CatmullRom(loop, alpha=0.5)(t))
+
+
+@given(far_points(6), st.sampled_from([0.0, 0.5]), st.booleans())
+def test_far_from_the_origin_velocities_keep_the_precision(
+    far: Any, alpha: float, closed: bool
+) -> None:
+    """At offsets up to 1e9, a TCB spline's points and velocities match ``splines`` on the
+    shifted points to 1e-12 of the size (1e-6..1e6), natural and closed."""
+    splines = pytest.importorskip("splines")
+    chords = np.linalg.norm(np.diff(far.shifted, axis=0, append=far.shifted[:1]), axis=1)
+    assume(chords.min() >= 1e-2 * far.size)  # the spacing divides by chords
+    tcb = (0.3, -0.2, 0.1)
+    ends = {} if closed else {"ends": "natural"}
+    ours = KochanekBartels(far.absolute, *tcb, alpha=alpha, closed=closed, **ends)
+    theirs = splines.KochanekBartels(
+        far.shifted,
+        tcb=tcb,
+        alpha=alpha or None,
+        endconditions="closed" if closed else "natural",
+    )
+    grid = np.asarray(theirs.grid)
+    for i in range(ours.n_segments):
+        width = grid[i + 1] - grid[i]
+        for u in (0.0, 0.3, 0.9):
+            x = grid[i] + u * width
+            pos = np.asarray(ours(i + u)) - far.offset
+            assert np.abs(pos - theirs.evaluate(x)).max() <= far.position_tol(1e-11)
+            vel = np.asarray(ours.velocity(i + u))
+            assert np.abs(vel - theirs.evaluate(x, 1) * width).max() <= 1e-11 * far.size
+
+
+@given(far_points(5), st.sampled_from(["zero", "reflect", "natural"]))
+def test_far_from_the_origin_end_conditions_keep_the_precision(far: Any, ends: str) -> None:
+    """The end velocities (reflected phantoms included) far out match their closed forms on
+    the shifted points: scipy's CubicHermiteSpline through them agrees to 1e-12 of the size."""
+    from scipy.interpolate import CubicHermiteSpline
+
+    Q = far.shifted
+    V = np.empty_like(Q)
+    V[1:-1] = (Q[2:] - Q[:-2]) / 2.0
+    first, last = Q[1] - Q[0], Q[-1] - Q[-2]
+    V[0], V[-1] = {
+        "zero": (0.0 * first, 0.0 * last),
+        "reflect": (first, last),
+        "natural": ((3.0 * first - V[1]) / 2.0, (3.0 * last - V[-2]) / 2.0),
+    }[ends]
+    theirs = CubicHermiteSpline(np.arange(5.0), Q, V)
+    ours = CatmullRom(far.absolute, ends=ends)
+    t = np.linspace(0.0, 4.0, 17)
+    assert np.abs(ours(t) - far.offset - theirs(t)).max() <= far.position_tol()
+    for r in (1, 2):
+        got = ours.velocity(t) if r == 1 else ours.acceleration(t)
+        assert np.abs(got - theirs(t, r)).max() <= 1e-12 * far.size * 8.0**r

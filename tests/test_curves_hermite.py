@@ -11,7 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import CubicHermiteSpline
 
-from tests.strategies import unit
+from tests.strategies import far_points, unit
 from tweenlib.curves import CubicBezier, CubicHermite, HermiteSpline
 
 small = st.floats(min_value=-100.0, max_value=100.0, allow_nan=False)
@@ -123,6 +123,19 @@ def test_matches_scipy_cubic_hermite_on_non_uniform_points() -> None:
     np.testing.assert_allclose(ours(t), ref(t), rtol=0, atol=1e-13)
     np.testing.assert_allclose(ours.velocity(t), ref(t, 1), atol=1e-12)
     np.testing.assert_allclose(ours.acceleration(t), ref(t, 2), atol=1e-11)
+
+
+@given(far_points(10))
+def test_far_from_the_origin_derivatives_keep_the_precision(far: Any) -> None:
+    """At offsets up to 1e9, points and derivatives match scipy's CubicHermiteSpline on the
+    shifted points to 1e-12 of the size (1e-6..1e6); velocities are not offset."""
+    pts, vel = far.absolute[:5], far.shifted[5:]
+    ours = HermiteSpline(pts, vel)
+    ref = CubicHermiteSpline(np.arange(5.0), far.shifted[:5], vel)
+    t = np.linspace(0.0, 4.0, 21)
+    assert np.abs(ours(t) - far.offset - ref(t)).max() <= far.position_tol()
+    assert np.abs(ours.velocity(t) - ref(t, 1)).max() <= 1e-11 * far.size
+    assert np.abs(ours.acceleration(t) - ref(t, 2)).max() <= 1e-11 * far.size
 
 
 def test_pinned_reference_value() -> None:

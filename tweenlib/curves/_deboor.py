@@ -27,6 +27,7 @@ __all__ = [
     "basis_batch",
     "basis_scalar",
     "bezier_controls",
+    "bezier_pieces",
     "check_degree",
     "check_domain_batch",
     "check_domain_scalar",
@@ -216,13 +217,44 @@ def bezier_controls(knots: FloatArray, ctrl: FloatArray, p: int, spans: IntArray
     ...                 np.array([2])).tolist()
     [[[3.0], [6.0], [3.0]]]
     """
+    return _blossoms(knots, _span_points(ctrl, p, spans), p, spans)
+
+
+def bezier_pieces(
+    knots: FloatArray, ctrl: FloatArray, p: int, spans: IntArray
+) -> tuple[FloatArray, FloatArray]:
+    """``(absolute, relative)``: :func:`bezier_controls`, and the same blossoms of each
+    span's de Boor points less the span's first one.
+
+    The blossom is an affine combination (its weights sum to 1), so it commutes with the
+    shift; blossoming the exact differences ``P[i] − P[j−p]`` keeps the rounding relative to
+    the span's control polygon instead of to its distance from the origin, which is what
+    the derivatives need. The absolute points stay exact where a blossom is a control point
+    (the ends of a clamped spline).
+
+    >>> far = np.array([[1e9], [1e9 + 6], [1e9], [1e9 + 6]])
+    >>> bezier_pieces(np.arange(7.0), far, 2, np.array([2]))[1].tolist()
+    [[[3.0], [6.0], [3.0]]]
+    """
+    local = _span_points(ctrl, p, spans)
+    rel = local - local[:, :1]
+    return _blossoms(knots, local, p, spans), _blossoms(knots, rel, p, spans)
+
+
+def _span_points(ctrl: FloatArray, p: int, spans: IntArray) -> FloatArray:
+    """The ``p + 1`` de Boor points of each span, ``(n_spans, p + 1, dim)``."""
+    out: FloatArray = ctrl[spans[:, None] - p + np.arange(p + 1)]
+    return out
+
+
+def _blossoms(knots: FloatArray, local: FloatArray, p: int, spans: IntArray) -> FloatArray:
+    """The blossom values of :func:`bezier_controls` from each span's points ``local``."""
     js = spans[:, None, None]  # (s, 1, 1)
     kk = np.arange(p + 1)[None, :, None]  # (1, k, 1)
     rr = np.arange(1, p + 1)[None, None, :]  # (1, 1, r)
     args = np.where(rr <= kk, knots[js + 1], knots[js])  # (s, k, r)
     d = np.broadcast_to(
-        ctrl[spans[:, None] - p + np.arange(p + 1)][:, None],
-        (len(spans), p + 1, p + 1, ctrl.shape[1]),
+        local[:, None], (len(spans), p + 1, p + 1, local.shape[2])
     ).copy()  # (s, k, i, dim)
     for r in range(1, p + 1):
         i = np.arange(r, p + 1)

@@ -12,8 +12,10 @@ generated Horner function, pure Python; the batch path runs the same Horner step
 arrays, so both give the same bits.
 
 Bezier control points convert by the Bernstein expansion
-``coef_k = C(n, k) Σ_{j<=k} (-1)**(k-j) C(k, j) P_j`` (Farin, *Curves and Surfaces for CAGD*,
-the chapter on Bezier curves) and back by its inverse ``P_j = Σ_{k<=j} C(j, k) / C(n, k) coef_k``.
+``coef_k = C(n, k) Σ_{j<=k} (-1)**(k-j) C(k, j) P_j = C(n, k) Δ^k P_0`` (Farin, *Curves and
+Surfaces for CAGD*, the chapter on Bezier curves), computed as forward differences so that
+only ``coef_0`` holds absolute coordinates (precision far from the origin), and back by its
+inverse ``P_j = Σ_{k<=j} C(j, k) / C(n, k) coef_k``.
 """
 
 from __future__ import annotations
@@ -64,24 +66,26 @@ def horner_fn(deg: int, dim: int) -> ScalarEval:
     return fn
 
 
-def _bernstein_to_power(n: int) -> FloatArray:
-    """Matrix M with coef = M @ ctrl for one degree-``n`` Bezier."""
-    M = np.zeros((n + 1, n + 1))
-    for k in range(n + 1):
-        for j in range(k + 1):
-            M[k, j] = comb(n, k) * comb(k, j) * (-1) ** (k - j)
-    return M
-
-
-def power_from_bezier(ctrl: FloatArray) -> FloatArray:
+def power_from_bezier(ctrl: FloatArray, rel: FloatArray | None = None) -> FloatArray:
     """Power coefficients ``(n_seg, deg+1, dim)`` of Bezier control points of the same shape.
+
+    Built from forward differences, ``coef_k = C(n, k) Δ^k P_0`` (k >= 1), so each carries
+    rounding relative to the segment's size, not to its distance from the origin: the
+    weighted sum of absolute points would cancel ``|P|·eps`` into every derivative.
+    ``rel``, when given, holds the same points each less a per-segment origin, computed
+    without rounding the origin in (as a lowering far from the origin can): the differences
+    are then taken from it, and only ``coef_0 = ctrl[:, 0]`` is absolute.
 
     >>> power_from_bezier(np.array([[[0.0], [1.0], [3.0]]]))[0, :, 0].tolist()
     [0.0, 2.0, 1.0]
     """
-    M = _bernstein_to_power(ctrl.shape[1] - 1)
-    coef: FloatArray = np.einsum("kj,sjd->skd", M, ctrl)
-    coef[:, 0] = ctrl[:, 0]  # exact start point (the sum above already is; keep it explicit)
+    n = ctrl.shape[1] - 1
+    coef = np.empty(ctrl.shape, dtype=np.float64)
+    coef[:, 0] = ctrl[:, 0]  # the exact start point
+    diff = ctrl if rel is None else rel
+    for k in range(1, n + 1):
+        diff = diff[:, 1:] - diff[:, :-1]  # Δ^k P_j: differences before any product
+        coef[:, k] = comb(n, k) * diff[:, 0]
     return coef
 
 

@@ -17,13 +17,29 @@ __all__ = ["ENDS", "kb_velocities", "spacing"]
 ENDS = ("zero", "natural", "reflect", "clamped")
 
 
-def _padded(P: FloatArray, closed: bool) -> FloatArray:
-    """``P`` with one neighbour added before and after: wrapped, or reflected phantoms."""
+def _padded_chords(P: FloatArray, closed: bool) -> FloatArray:
+    """The chords ``Q[k+1] − Q[k]`` of ``P`` padded with one neighbour before and after
+    (wrapped, or the reflected phantoms ``2P[0] − P[1]`` and ``2P[−1] − P[−2]``), shape
+    ``(n + 1, dim)``. Taken from differences of the given points only: a phantom point far
+    from the origin would carry its rounding ``|P|·eps`` into every velocity near the end.
+    """
+    d = np.diff(P, axis=0)
     if closed:
-        before, after = P[-1], P[0]
-    else:
-        before, after = 2.0 * P[0] - P[1], 2.0 * P[-1] - P[-2]
-    return np.concatenate([before[None], P, after[None]])
+        wrap = (P[0] - P[-1])[None]
+        return np.concatenate([wrap, d, wrap])
+    return np.concatenate([d[:1], d, d[-1:]])
+
+
+def _spans(P: FloatArray, closed: bool) -> FloatArray:
+    """``S_i = Q[i+1] − Q[i−1]`` on the padded points, ``(n, dim)``: one subtraction of given
+    points inside, twice the end chord at a reflected end."""
+    if closed:
+        return np.roll(P, -1, axis=0) - np.roll(P, 1, axis=0)
+    S = np.empty_like(P)
+    S[1:-1] = P[2:] - P[:-2]
+    S[0] = 2.0 * (P[1] - P[0])
+    S[-1] = 2.0 * (P[-1] - P[-2])
+    return S
 
 
 def spacing(P: FloatArray, alpha: float) -> FloatArray:
@@ -35,10 +51,15 @@ def spacing(P: FloatArray, alpha: float) -> FloatArray:
     >>> spacing(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]]), 0.5).tolist()
     [2.23606797749979, 1.0]
     """
+    return _chord_spacing(np.diff(P, axis=0), alpha)
+
+
+def _chord_spacing(chords: FloatArray, alpha: float) -> FloatArray:
+    """``|chord|^alpha`` per row (exact ones for ``alpha = 0``)."""
     if alpha == 0.0:
-        return np.ones(len(P) - 1)
-    chord = np.sqrt(np.sum(np.diff(P, axis=0) ** 2, axis=1))
-    return np.asarray(chord**alpha, dtype=np.float64)
+        return np.ones(len(chords))
+    length = np.sqrt(np.sum(chords**2, axis=1))
+    return np.asarray(length**alpha, dtype=np.float64)
 
 
 def _coefficients(
@@ -53,35 +74,35 @@ def _coefficients(
     return k, a_out, b_out, a_in, b_in
 
 
-def _uniform(Q: FloatArray, k: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
-    """``k·(a·d0 + b·d1)/2`` on the padded points ``Q``, for every interior row.
+def _uniform(
+    C: FloatArray, S: FloatArray, k: FloatArray, a: FloatArray, b: FloatArray
+) -> FloatArray:
+    """``k·(a·d0 + b·d1)/2`` for every point, from the padded chords ``C`` and spans ``S``.
 
     Written as ``k·(((a+b)/2)·S + ((a−b)/2)·(d0 − d1))/2`` with ``S = P[i+1] − P[i−1]``:
     the same number in exact arithmetic, and at ``a = b = 1`` it is Catmull-Rom's ``S/2`` to
     the last bit (so T = C = B = 0 is Catmull-Rom exactly, and T alone is Cardinal).
     """
-    d0 = Q[1:-1] - Q[:-2]
-    d1 = Q[2:] - Q[1:-1]
-    S = Q[2:] - Q[:-2]
+    d0, d1 = C[:-1], C[1:]
     mean, half_gap = (a + b) * 0.5, (a - b) * 0.5
     return k[:, None] * (0.5 * (mean[:, None] * S + half_gap[:, None] * (d0 - d1)))
 
 
-def _safe_slopes(Q: FloatArray, D: FloatArray) -> FloatArray:
-    """Chords of ``Q`` divided by their spacings ``D``; a zero spacing gives a zero slope."""
-    chords = np.diff(Q, axis=0)
+def _safe_slopes(chords: FloatArray, D: FloatArray) -> FloatArray:
+    """``chords`` divided by their spacings ``D``; a zero spacing gives a zero slope."""
     out = np.zeros_like(chords)
     np.divide(chords, D[:, None], out=out, where=D[:, None] > 0.0)
     return out
 
 
 def _nonuniform(
-    Q: FloatArray, alpha: float, k: FloatArray, coeffs: tuple[FloatArray, ...]
+    C: FloatArray, alpha: float, k: FloatArray, coeffs: tuple[FloatArray, ...]
 ) -> tuple[FloatArray, FloatArray]:
-    """Outgoing and incoming local velocities of the interior rows of ``Q`` (Barry–Goldman)."""
+    """Outgoing and incoming local velocities of every point from the padded chords ``C``
+    (Barry–Goldman)."""
     a_out, b_out, a_in, b_in = coeffs
-    D = spacing(Q, alpha)
-    slopes = _safe_slopes(Q, D)
+    D = _chord_spacing(C, alpha)
+    slopes = _safe_slopes(C, D)
     D0, D1, s0, s1 = D[:-1], D[1:], slopes[:-1], slopes[1:]
     total = D0 + D1
     w0 = np.full_like(total, 0.5)
@@ -120,11 +141,12 @@ def kb_velocities(
     ([0.0, 2.0, 0.0], [0.0, 2.0, 0.0])
     """
     k, a_out, b_out, a_in, b_in = _coefficients(tension, continuity, bias)
-    Q = _padded(P, closed)
+    C = _padded_chords(P, closed)
     if alpha == 0.0:
-        out, inc = _uniform(Q, k, a_out, b_out), _uniform(Q, k, a_in, b_in)
+        S = _spans(P, closed)
+        out, inc = _uniform(C, S, k, a_out, b_out), _uniform(C, S, k, a_in, b_in)
     else:
-        out, inc = _nonuniform(Q, alpha, k, (a_out, b_out, a_in, b_in))
+        out, inc = _nonuniform(C, alpha, k, (a_out, b_out, a_in, b_in))
     if not closed:
         _apply_ends(P, out, inc, ends, end_velocities)
     return out, inc

@@ -501,11 +501,20 @@ class Spline(_Piecewise):
     def _make_segment(self, i: int) -> Curve:
         """Segment ``i`` as a Bezier curve of the spline's degree (subclasses may override)."""
         from tweenlib.curves._poly import bezier_from_power
-        from tweenlib.curves.bezier import bezier_curve
 
         ctrl = bezier_from_power(self._poly.coefs[0][i : i + 1])[0]
         ctrl[0], ctrl[-1] = self._poly.coefs[0][i, 0], self._poly.ends[i]  # exact ends
-        return bezier_curve(ctrl)
+        return self._bezier_segment(ctrl, i)
+
+    def _bezier_segment(self, ctrl: FloatArray, i: int) -> Curve:
+        """A Bezier curve on control points ``ctrl`` that evaluates by segment ``i``'s own
+        polynomial: control points far from the origin are rounded to their ulps, and
+        differences of rounded points would lose the precision of the derivatives."""
+        from tweenlib.curves.bezier import bezier_curve
+
+        seg = bezier_curve(ctrl)
+        seg._init_poly(self._poly.coefs[0][i : i + 1], self._poly.ends[i : i + 1])
+        return seg
 
     def _joins(self) -> list[tuple[int, int]]:
         n = self._n

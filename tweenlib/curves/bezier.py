@@ -80,15 +80,19 @@ class Bezier(Curve):
     def __init__(self, points: Sequence[PointLike] | FloatArray) -> None:
         self._set_points(as_points("points", points, 2))
 
-    def _set_points(self, pts: FloatArray) -> None:
+    def _set_points(self, pts: FloatArray, rel: FloatArray | None = None) -> None:
         self._pts = read_only(pts)
-        self._init_poly(power_from_bezier(pts[None]), pts[-1:])
+        self._init_poly(power_from_bezier(pts[None], None if rel is None else rel[None]), pts[-1:])
 
     @classmethod
-    def _from_points(cls, pts: FloatArray) -> Bezier:
-        """A curve of this class from checked control points (skips the named signature)."""
+    def _from_points(cls, pts: FloatArray, rel: FloatArray | None = None) -> Bezier:
+        """A curve of this class from checked control points (skips the named signature).
+
+        ``rel``: the same points less an origin, unrounded (see ``power_from_bezier``), for
+        a curve derived from another far from the origin (split, elevate).
+        """
         obj = cls.__new__(cls)
-        Bezier._set_points(obj, np.array(pts, dtype=np.float64))
+        Bezier._set_points(obj, np.array(pts, dtype=np.float64), rel)
         return obj
 
     @property
@@ -139,20 +143,29 @@ class Bezier(Curve):
         left(u) = self(t·u) and right(u) = self(t + (1 − t)·u).
         """
         x = _unit_t(t)
-        layers = [self._pts]
-        while layers[-1].shape[0] > 1:
-            p = layers[-1]
-            layers.append((1.0 - x) * p[:-1] + x * p[1:])
-        left = np.array([p[0] for p in layers])
-        right = np.array([p[-1] for p in reversed(layers)])
-        return type(self)._from_points(left), type(self)._from_points(right)
+        halves = []
+        for pts in (self._pts, self._pts - self._pts[0]):  # absolute, and about P_0
+            layers = [pts]
+            while layers[-1].shape[0] > 1:
+                p = layers[-1]
+                layers.append((1.0 - x) * p[:-1] + x * p[1:])
+            halves.append(
+                (np.array([p[0] for p in layers]), np.array([p[-1] for p in reversed(layers)]))
+            )
+        (left, right), (rel_left, rel_right) = halves
+        cls = type(self)
+        return cls._from_points(left, rel_left), cls._from_points(right, rel_right)
 
     def elevate(self) -> Bezier:
         """The same curve with one degree more: Q_j = j/(n+1) P_{j−1} + (1 − j/(n+1)) P_j."""
         P, n = self._pts, self.degree
         j = (np.arange(1, n + 1) / (n + 1))[:, None]
-        inner = j * P[:-1] + (1.0 - j) * P[1:]
-        return bezier_curve(np.vstack([P[:1], inner, P[-1:]]))
+        inner = P[1:] + j * (P[:-1] - P[1:])
+        rel = P - P[0]  # the same about P_0: keeps the derivatives' precision far out
+        rel_inner = rel[1:] + j * (rel[:-1] - rel[1:])
+        pts = np.vstack([P[:1], inner, P[-1:]])
+        cls = _BY_DEGREE.get(n + 1, Bezier)
+        return cls._from_points(pts, np.vstack([rel[:1], rel_inner, rel[-1:]]))
 
 
 class LinearBezier(Bezier):
@@ -276,8 +289,15 @@ class BezierSpline(Spline):
         """A spline from Bezier curves of one degree, each starting where the last ends."""
         return cls.from_segments(_stack_curves("curves", list(curves)), closed=closed)
 
-    def _init_segments(self, ctrl: Any, closed: bool = False) -> None:
-        """Protected initialiser: check joins, snap their float dust, lower to polynomials."""
+    def _init_segments(
+        self, ctrl: Any, closed: bool = False, rel: FloatArray | None = None
+    ) -> None:
+        """Protected initialiser: check joins, snap their float dust, lower to polynomials.
+
+        ``rel`` (trusted, from a lowering such as the B-spline's): the same points each less
+        a per-segment origin, without the origin's rounding; the polynomials' derivatives
+        are then built from its differences (see ``power_from_bezier``).
+        """
         arr = (
             np.array(ctrl, dtype=np.float64)
             if not isinstance(ctrl, np.ndarray)
@@ -292,7 +312,7 @@ class BezierSpline(Spline):
             raise ValueError(f"ctrl[{i}] must be finite, got {arr[i].tolist()!r}")
         _check_joins(arr, bool(closed))
         self._ctrl = read_only(arr)
-        self._init_poly(power_from_bezier(arr), arr[:, -1], closed)
+        self._init_poly(power_from_bezier(arr, rel), arr[:, -1], closed)
 
     @property
     def control_points(self) -> FloatArray:
@@ -306,8 +326,8 @@ class BezierSpline(Spline):
         flat = np.vstack([c[:, :-1].reshape(-1, self.dim), c[-1:, -1]])
         return read_only(flat[:-1] if self._closed else flat)
 
-    def _make_segment(self, i: int) -> Bezier:
-        return bezier_curve(self._ctrl[i])
+    def _make_segment(self, i: int) -> Curve:
+        return self._bezier_segment(self._ctrl[i], i)
 
     def __repr__(self) -> str:
         return (

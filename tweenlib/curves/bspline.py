@@ -31,7 +31,7 @@ from tweenlib.curves._deboor import (
     IntArray,
     basis_batch,
     basis_scalar,
-    bezier_controls,
+    bezier_pieces,
     check_degree,
     check_domain_batch,
     check_domain_scalar,
@@ -131,7 +131,8 @@ class BSpline(BezierSpline):
         else:
             kv = clamped_knots(n, p) if clamped else uniform_knots(n, p)
         spans = nonempty_spans(kv, len(P), p)
-        self._init_segments(bezier_controls(kv, P, p, spans), closed)
+        absolute, rel = bezier_pieces(kv, P, p, spans)
+        self._init_segments(absolute, closed, rel)
         spans.setflags(write=False)
         self._cp, self._kv, self._spans = read_only(P), read_only(kv), spans
         self._cp_list, self._kv_list, self._span_list = P.tolist(), kv.tolist(), spans.tolist()
