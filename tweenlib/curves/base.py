@@ -525,9 +525,9 @@ class Spline(_Piecewise):
         """Parametric order C^k (0, 1 or 2) reached at each join; -1 if the join has a gap.
 
         Join j is between segment j and the next (closed splines include the wrap join).
-        Derivative r of both sides must agree within ``rtol × size``, where size is the
-        larger of the two segments' Σ_k |c_k| over the derivative's power coefficients (the
-        scale its rounding error is relative to; at least 1e-280).
+        Derivative r of both sides must agree within ``rtol × size``, a size of the two
+        segments (the scale their rounding is relative to, see
+        :mod:`tweenlib.curves.continuity`), never of the vectors compared.
         C0: the segments meet; C1: velocities agree too; C2: accelerations too.
 
         >>> from tweenlib.curves import HermiteSpline
@@ -539,7 +539,9 @@ class Spline(_Piecewise):
     def geometric_continuity(self, rtol: float = joins.RTOL) -> list[int]:
         """Geometric order G^k (0, 1 or 2) at each join: unit tangent, then curvature vector.
 
-        A join can be G1 without being C1 (same direction, different speed).
+        A join can be G1 without being C1 (same direction, different speed), and C1
+        without being G1 (both velocities zero at a cusp): where the speed is zero the
+        tangents are their limits, as in :meth:`tangent`.
         """
         rtol = real("rtol", rtol)
         return joins.geometric(self._poly, self._joins(), self.continuity(rtol), rtol)
