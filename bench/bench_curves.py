@@ -3,7 +3,8 @@
 Peers, measured side by side in the same run: ``splines.CatmullRom`` and
 ``splines.UnitSpeedAdapter`` (M. Geier's ``splines``), ``scipy.interpolate.CubicHermiteSpline``
 a hand-written minimal pure-Python Hermite evaluation, and for constant speed hand-written
-chord-table lookups (bisect or ``np.interp``, linear in t). All on one 50-point 2-D
+chord-table lookups (bisect or ``np.interp``, linear in t), and for the length of a fresh cubic
+dhermes ``bezier`` (``Curve.length``, QUADPACK in Fortran). All on one 50-point 2-D
 Catmull-Rom spline with natural ends (the same curve in ours and in ``splines``; scipy gets
 the same points and velocities on x = 0..49, so its spline parameter equals our spline_t).
 """
@@ -28,6 +29,7 @@ PEER_DISTANCES = 12  # splines.UnitSpeedAdapter costs ~0.1 s per point: time a f
 HAND_STEPS = 32  # chords a segment in the hand-written lookup tables
 HAND_FINE = 1024
 T_ONE = 23.456
+LENGTH_CURVES = 2000
 
 
 def _interleaved(
@@ -348,8 +350,71 @@ def _constant_speed(ours_cls: Any, P: Any) -> str:
     )
 
 
+def _fresh_length() -> str:
+    """``.length`` of freshly built cubic Beziers (no arc table) against dhermes ``bezier``."""
+    import bezier
+    from scipy.integrate import quad
+
+    from tweenlib.curves import CubicBezier
+
+    rng = np.random.default_rng(11)
+    ctrl = rng.uniform(-50.0, 50.0, size=(LENGTH_CURVES, 4, 2))
+    theirs = [bezier.Curve(np.asfortranarray(c.T), degree=3) for c in ctrl]
+
+    def ours_fresh() -> float:
+        curves = [CubicBezier(*c) for c in ctrl]  # built outside the timed loop
+        start = time.perf_counter()
+        for c in curves:
+            _ = c.length
+        return (time.perf_counter() - start) / LENGTH_CURVES
+
+    def theirs_call() -> float:
+        start = time.perf_counter()
+        for c in theirs:
+            _ = c.length
+        return (time.perf_counter() - start) / LENGTH_CURVES
+
+    samples: dict[str, list[float]] = {"ours": [], "theirs": []}
+    for _ in range(15):  # alternating rounds: the machine is shared
+        samples["ours"].append(ours_fresh())
+        samples["theirs"].append(theirs_call())
+    o, t = (statistics.median(samples[k]) for k in ("ours", "theirs"))
+    build_o = per_call(lambda: CubicBezier(*ctrl[0]).length)
+    build_t = per_call(lambda: bezier.Curve(np.asfortranarray(ctrl[0].T), degree=3).length)
+
+    def ref(c: Any) -> float:
+        d = 3.0 * np.diff(c, axis=0)
+
+        def speed(u: float) -> float:
+            return math.hypot(*(d[0] * (1 - u) ** 2 + 2 * d[1] * u * (1 - u) + d[2] * u * u))
+
+        return quad(speed, 0.0, 1.0, epsabs=0.0, epsrel=1e-13, limit=500)[0]
+
+    refs = [ref(c) for c in ctrl[:200]]
+    err_o = max(abs(CubicBezier(*c).length - r) / r for c, r in zip(ctrl, refs, strict=False))
+    err_t = max(abs(b.length - r) / r for b, r in zip(theirs, refs, strict=False))
+    rows = [
+        ["ours `CubicBezier(...).length`, first call (no table)", us(o), f"{err_o:.1e}", "1"],
+        ["dhermes `bezier.Curve.length`", us(t), f"{err_t:.1e}", ratio(o, t)],
+        ["ours: build + length", us(build_o), "", "1"],
+        ["`bezier`: build + length", us(build_t), "", ratio(build_o, build_t)],
+    ]
+    goal = "met" if o <= t and err_o <= 1e-12 else "NOT met"
+    return (
+        f"### Length of a fresh cubic Bezier ({LENGTH_CURVES} random 2-D curves)\n\n"
+        + table(["call", "µs / curve", "max error / length", "ours / this"], rows)
+        + f"\n\nOurs answers in {o / t:.2f}× the time of `bezier` (goal ≤ 1.0× at ≤ 1e-12 "
+        f"relative error: {goal}); error against scipy `quad` (rtol 1e-13) over 200 curves. "
+        "Ours is 21-point Gauss–Kronrod on a mesh graded toward the complex roots of "
+        "x' + iy' (one interval for a gentle curve: three numpy calls; about eight for these "
+        "random ones, many with near-cusps and loops), the arc table left unbuilt; `bezier` "
+        "runs QUADPACK's adaptive QAGSE in Fortran. Our curves cost most in their "
+        "construction, which the first two rows leave out."
+    )
+
+
 def run() -> str:
-    """All three tables as Markdown."""
+    """All the tables as Markdown."""
     P = _points()
     ours, name = _ours(P)
     V = np.asarray(ours.velocity(np.arange(float(N_POINTS))))  # the same velocities for scipy
@@ -363,7 +428,12 @@ def run() -> str:
         )
 
     return "\n\n".join(
-        [_one_point(ours, name, P, V), _batch(ours, P, V), _constant_speed(build, P)]
+        [
+            _one_point(ours, name, P, V),
+            _batch(ours, P, V),
+            _constant_speed(build, P),
+            _fresh_length(),
+        ]
     )
 
 

@@ -172,12 +172,16 @@ def test_distances_out_of_range_are_named() -> None:
 
 
 def test_table_is_cached_and_curve_immutable() -> None:
-    """The arc table is built once (lazily) and reused."""
+    """The arc table is built once (lazily, by the first distance query; not by length)
+    and reused, and length stays what it was before the table."""
     c = CubicBezier((0, 0), (1, 1), (2, 1), (3, 0))
     assert c._arc is None
     first = c.length
+    assert c._arc is None
+    assert c.point_at_distance(first / 2)
     table = c._arc
-    assert c.point_at_distance(first / 2) and c._arc is table
+    assert table is not None and c.length == first == table.length
+    assert c.point_at_distance(first / 3) and c._arc is table
 
 
 def test_a_curve_that_never_moves() -> None:
@@ -351,3 +355,46 @@ def test_lengths_scale_with_the_curve(k: float) -> None:
     assert scaled.t_at_distance(0.5 * scaled.length) == pytest.approx(
         unit.t_at_distance(0.5 * unit.length), abs=1e-13
     )
+
+
+def test_kronrod_rule_is_exact_to_degree_31() -> None:
+    """The 21-point Kronrod nodes and weights integrate u**k on [0, 1] exactly for k <= 31,
+    and the nodes are symmetric about 1/2 (a typo in a constant would break either)."""
+    from tweenlib.curves._length import kronrod_unit as _kronrod_unit
+
+    x, w = _kronrod_unit()
+    for k in range(32):
+        assert float(w @ x**k) == pytest.approx(1.0 / (k + 1), rel=1e-14, abs=1e-15)
+    assert sorted((x - 0.5).round(15).tolist()) == sorted((0.5 - x).round(15).tolist())
+
+
+@given(st.lists(pt2, min_size=4, max_size=4), st.floats(0.0, 1.0))
+def test_fresh_cubic_length_matches_quad(pts: list[Any], squeeze: float) -> None:
+    """A fresh cubic's length (no table) is within 1e-12 of scipy's quad, near-cusps too
+    (the inner points pulled together by ``squeeze``); the table keeps that length."""
+    P = np.array(pts, dtype=float)
+    mid = 0.5 * (P[1] + P[2])
+    P[1], P[2] = mid + (1.0 - squeeze) * (P[1] - mid), mid + (1.0 - squeeze) * (P[2] - mid)
+    c = CubicBezier(*P)
+    d = np.diff(P, axis=0) * 3.0  # speed² = |d0 (1−u)² + 2 d1 u(1−u) + d2 u²|²: its kinks
+    vel = [
+        np.polynomial.Polynomial(
+            [d[0, k], 2 * (d[1, k] - d[0, k]), d[0, k] - 2 * d[1, k] + d[2, k]]
+        )
+        for k in range(2)
+    ]
+    speed2 = vel[0] ** 2 + vel[1] ** 2
+    kinks = [r.real for r in speed2.roots() if abs(r.imag) < 1e-6 and 0.0 < r.real < 1.0]
+    ref = quad_length(c, kinks)
+    got = c.length
+    assert abs(got - ref) <= 1e-12 * ref + 1e-300
+    assert c._arc is None
+    assert c.point_at_distance(got) == tuple(P[-1]) and c.length == got
+
+
+@pytest.mark.parametrize("dim", [1, 3])
+def test_length_in_other_dimensions_matches_quad(dim: int) -> None:
+    """1-D and 3-D splines (the non-complex speed path) match quad to 1e-12."""
+    rng = np.random.default_rng(dim)
+    s = HermiteSpline(rng.normal(size=(5, dim)), rng.normal(size=(5, dim)))
+    assert s.length == pytest.approx(quad_length(s), rel=1e-12)

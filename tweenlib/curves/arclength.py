@@ -23,6 +23,10 @@ run on these polynomials only, so a query costs a few Horner lines instead of qu
   or after a step δ whose predicted residual ``max|S_j''|·δ²/2`` is below that; the guess is
   close enough that one step usually ends it.
 
+The length alone (``curve.length`` before any distance query) does not need the table: it
+comes from :func:`tweenlib.curves._length.curve_length`. A table built afterwards is scaled
+to that same length (by a factor within its tolerance of 1), so ``length`` never changes.
+
 Scalar queries are pure Python on per-interval tuples (no numpy on the way); batch queries
 run the same floating-point operations in the same order on whole arrays, so both give the
 same bits. The ends are exact: ``s = 0`` gives ``(0, 0.0)`` and ``s = L`` gives
@@ -76,6 +80,14 @@ _POW = np.arange(1, _D + 1, dtype=np.float64)
 _PIECES = np.concatenate([[0.0], np.column_stack([_arcfit.CHECKS, _arcfit.NODES[1:]]).ravel()])
 
 
+def _power_of_two_scale(big: float) -> float:
+    """A power of two bringing a largest magnitude ``big`` near 1 when it is extreme (beyond
+    1e±100, where squares over- or underflow), else 1: scaling by it is exact."""
+    if big > 0.0 and not 1e-100 < big < 1e100:
+        return 2.0 ** max(-1000, min(1000, -round(math.log2(big))))
+    return 1.0
+
+
 class ArcTable:
     """Adaptive quadrature table of one piecewise polynomial (see the module docstring).
 
@@ -111,18 +123,30 @@ class ArcTable:
         "length",
     )
 
-    def __init__(self, poly: PiecewisePoly) -> None:
+    def __init__(self, poly: PiecewisePoly, length: float | None = None) -> None:
         # Speeds are √Σx'², which over- or underflows beyond |x'| ~ 1e±154: measure a curve
         # of extreme size on a copy scaled by a power of two (exact), then scale back.
-        big = float(np.abs(poly.coefs[1]).max(initial=0.0))
-        extreme = big > 0.0 and not 1e-100 < big < 1e100
-        scale = 2.0 ** max(-1000, min(1000, -round(math.log2(big)))) if extreme else 1.0
+        scale = _power_of_two_scale(float(np.abs(poly.coefs[1]).max(initial=0.0)))
         self._poly = (
             poly if scale == 1.0 else PiecewisePoly(poly.coefs[0] * scale, poly.ends * scale)
         )
         seg, a, b, lens = self._subdivide(poly.n_seg)
         seg, a, b, lens, coef = self._fit(seg, a, b, lens, REL_TOL * float(lens.sum()))
-        self._store(seg, a, b, lens / scale, coef / scale, poly.n_seg)
+        # One length per curve: ``length`` (from :func:`curve_length`, when the curve already
+        # gave it) and the table's own sum agree to the quadratures' tolerances; scaling
+        # the table by their ratio keeps ``curve.length`` what it was.
+        total = float(lens.sum()) / scale
+        given = length is not None and total > 0.0
+        factor = length / total if given and length is not None else 1.0
+        self._store(
+            seg,
+            a,
+            b,
+            lens * (factor / scale),
+            coef * (factor / scale),
+            poly.n_seg,
+            length if given else None,
+        )
 
     # -- building --------------------------------------------------------------------------
     def _subdivide(self, n: int) -> tuple[Any, FloatArray, FloatArray, FloatArray]:
@@ -191,11 +215,20 @@ class ArcTable:
         return out
 
     def _store(
-        self, seg: Any, a: FloatArray, b: FloatArray, lens: FloatArray, coef: FloatArray, n: int
+        self,
+        seg: Any,
+        a: FloatArray,
+        b: FloatArray,
+        lens: FloatArray,
+        coef: FloatArray,
+        n: int,
+        length: float | None = None,
     ) -> None:
         order = np.lexsort((a, seg))
         seg, a, b, lens, coef = seg[order], a[order], b[order], lens[order], coef[order]
         cum = np.concatenate([[0.0], np.cumsum(lens)])
+        if length is not None:
+            cum[-1] = length  # the total is the curve's length exactly (rounding of the sums)
         self.length = float(cum[-1])
         self._tol = NEWTON_TOL * self.length
         self._end = (n - 1, 1.0) if self.length > 0.0 else (0, 0.0)

@@ -33,6 +33,7 @@ from tweenlib._validate import END_DUST, finite_array, real, suggest
 from tweenlib.curves import continuity as joins
 from tweenlib.curves import geometry
 from tweenlib.curves._input import as_point, read_only
+from tweenlib.curves._length import curve_length
 from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.curves.arclength import ArcTable
 from tweenlib.typing import FloatArray
@@ -56,6 +57,7 @@ class _Piecewise:
         "_flat1",
         "_flat2",
         "_hull",
+        "_len",
         "_n",
         "_poly",
     )
@@ -72,6 +74,7 @@ class _Piecewise:
         self._flat0, self._flat1, self._flat2 = poly.flats[:3]
         self._ends_t = poly.end_tuples
         self._arc: ArcTable | None = None
+        self._len: float | None = None  # lazy, like the table; the table keeps it
         self._hull: tuple[FloatArray, FloatArray] | None = None
 
     # -- pickling: the generated Horner functions cannot be pickled, so rebuild them -------
@@ -290,7 +293,7 @@ class _Piecewise:
     # -- arc length ------------------------------------------------------------------------
     def _table(self) -> ArcTable:
         if self._arc is None:
-            self._arc = ArcTable(self._poly)  # lazy: built on first use, then cached
+            self._arc = ArcTable(self._poly, self.length)  # lazy: built on first use, cached
         return self._arc
 
     def _scalar_pieces(self) -> tuple[Any, Any, Any, Any, Any, int]:
@@ -302,13 +305,16 @@ class _Piecewise:
 
     @property
     def length(self) -> float:
-        """Arc length (adaptive Gauss–Legendre, see :mod:`tweenlib.curves.arclength`).
+        """Arc length (adaptive Gauss–Kronrod, see :mod:`tweenlib.curves.arclength`); needs
+        no arc-length table, which only distance queries build.
 
         >>> from tweenlib.curves import LinearBezier
         >>> round(LinearBezier((0, 0), (3, 4)).length, 12)
         5.0
         """
-        return self._table().length
+        if self._len is None:
+            self._len = curve_length(self._poly)
+        return self._len
 
     def distance_at(self, t: Any) -> Any:
         """Arc length ``∫_0^t |P'|`` from the start to ``t`` (closed splines: within one lap).
