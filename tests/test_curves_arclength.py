@@ -376,7 +376,8 @@ def test_fresh_cubic_length_matches_quad(pts: list[Any], squeeze: float) -> None
     mid = 0.5 * (P[1] + P[2])
     P[1], P[2] = mid + (1.0 - squeeze) * (P[1] - mid), mid + (1.0 - squeeze) * (P[2] - mid)
     c = CubicBezier(*P)
-    d = np.diff(P, axis=0) * 3.0  # speed² = |d0 (1−u)² + 2 d1 u(1−u) + d2 u²|²: its kinks
+    d = np.diff(P, axis=0) * 3.0  # speed² = |d0 (1−u)² + 2 d1 u(1−u) + d2 u²|²: quad is told
+    # where it nearly vanishes (cusps, near-cusps), where its own adaptivity falls short
     vel = [
         np.polynomial.Polynomial(
             [d[0, k], 2 * (d[1, k] - d[0, k]), d[0, k] - 2 * d[1, k] + d[2, k]]
@@ -384,7 +385,7 @@ def test_fresh_cubic_length_matches_quad(pts: list[Any], squeeze: float) -> None
         for k in range(2)
     ]
     speed2 = vel[0] ** 2 + vel[1] ** 2
-    kinks = [r.real for r in speed2.roots() if abs(r.imag) < 1e-6 and 0.0 < r.real < 1.0]
+    kinks = [r.real for r in speed2.roots() if abs(r.imag) < 0.05 and 0.0 < r.real < 1.0]
     ref = quad_length(c, kinks)
     got = c.length
     assert abs(got - ref) <= 1e-12 * ref + 1e-300
