@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tweenlib.curves import Bezier, BezierSpline, CubicBezier, CubicHermite, HermiteSpline
@@ -135,7 +135,7 @@ def test_curvature_survives_tiny_speeds() -> None:
 
 
 def test_pruned_closest_equals_the_exhaustive_search() -> None:
-    """Skipping segments by their control-point boxes never changes the answer."""
+    """The pruned, certified search agrees with all real roots of (P − q)·P' per segment."""
     from tweenlib.curves.geometry import closest_segments
 
     rng = np.random.default_rng(11)
@@ -144,7 +144,8 @@ def test_pruned_closest_equals_the_exhaustive_search() -> None:
     for q in rng.normal(size=(25, 2)) * 4:
         full = closest_segments(coef, ends, q)
         t, d = s.closest(q)
-        assert d == full[2] and t == full[0] + full[1]
+        assert d == pytest.approx(full[2], rel=1e-12, abs=1e-12)
+        assert t == pytest.approx(full[0] + full[1], abs=1e-9)
 
 
 def test_bbox_survives_extreme_coefficient_ranges() -> None:
@@ -154,3 +155,78 @@ def test_bbox_survives_extreme_coefficient_ranges() -> None:
     assert lo[0] == pytest.approx(4.626837623663364e-168, rel=1e-12) and lo[1] == 0.0
     assert hi == (1.0, 0.0)
     assert roots_unit([0.0, 0.0, 0.0, 1.0]) == [0.0]  # a triple root at 0
+
+
+def _brute_force(spline: Any, q: Any, per_segment: int = 4000) -> float:
+    """Distance from ``q`` to ``spline`` by dense sampling, then a bounded scalar
+    minimisation (scipy) around the best sample (the oracle)."""
+    from scipy.optimize import minimize_scalar
+
+    n = getattr(spline, "n_segments", 1)
+    t = np.linspace(0.0, float(n), n * per_segment + 1)
+    d = np.linalg.norm(spline(t) - np.asarray(q), axis=1)
+    k = int(np.argmin(d))
+    lo, hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
+    res = minimize_scalar(
+        lambda x: math.dist(spline(float(x)), q),
+        bounds=(lo, hi),
+        method="bounded",
+        options={"xatol": 1e-13},
+    )
+    return min(float(d[k]), float(res.fun))
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(st.tuples(small, small), min_size=3, max_size=9),
+    st.lists(st.tuples(st.floats(-150, 150), st.floats(-150, 150)), min_size=1, max_size=4),
+    st.sampled_from(["catmull", "bspline", "bezier"]),
+)
+def test_closest_matches_a_dense_brute_force_search(
+    pts: list[Any], qs: list[Any], kind: str
+) -> None:
+    """Scalar and batch closest agree with a dense brute-force search to 1e-9 of the length,
+    on Catmull-Rom, B-spline and Bezier splines, and with each other."""
+    from tweenlib.curves import BezierSpline, BSpline, CatmullRom
+
+    if kind == "catmull":
+        s = CatmullRom(pts)
+    elif kind == "bspline":
+        s = BSpline(pts, degree=min(3, len(pts) - 1), clamped=True)
+    else:
+        s = BezierSpline(pts[: 1 + 2 * ((len(pts) - 1) // 2)], degree=2)
+    scale = max(s.length, 1e-100)  # subnormal coordinates round absolutely
+    ts, ds = s.closest(np.array(qs, dtype=float))
+    for q, tb, db in zip(qs, ts, ds, strict=True):
+        t, d = s.closest(q)
+        assert d == pytest.approx(math.dist(s(t), q), rel=1e-12, abs=1e-12 * scale)
+        assert abs(d - _brute_force(s, q)) <= 1e-9 * scale
+        assert abs(db - d) <= 1e-12 * scale
+        # the same point (a segment that stays at one point has no preferred t on it)
+        assert math.dist(s(float(tb)), s(t)) <= 1e-9 * scale
+
+
+@pytest.mark.parametrize("beyond", [0.5, 2.0, 30.0])
+def test_closest_finds_a_cusp_to_the_last_digits(beyond: float) -> None:
+    """At a cusp (P' = 0 at t = 1/2, pointing down) a query beyond its tip finds t = 1/2 to
+    1e-12, not to eps^(1/3); the batch path too."""
+    c = CubicBezier((0, 0), (1, 1), (0, 1), (1, 0))  # a cusp at t = 1/2, tip at (0.5, 0.75)
+    assert c.velocity(0.5) == pytest.approx((0.0, 0.0), abs=1e-15)
+    q = (0.5, 0.75 + beyond)
+    assert abs(c.closest(q) - 0.5) <= 1e-12
+    assert abs(float(c.closest(np.array([q]))[0]) - 0.5) <= 1e-12
+
+
+def test_closest_batch_checks_its_points() -> None:
+    """An (m, dim) array gives (m,) results; a wrong shape or a NaN is refused by name."""
+    from tweenlib.curves import CatmullRom
+
+    s = CatmullRom([(0, 0), (1, 1), (2, 0), (3, 1)])
+    t, d = s.closest(np.array([[0.0, 0.0], [3.0, 1.0]]))
+    assert t.tolist() == pytest.approx([0.0, 3.0], abs=1e-12) and d.tolist() == [0.0, 0.0]
+    with pytest.raises(
+        ValueError, match=r"points must be an \(m, 2\) array of numbers, got shape \(2, 3\)"
+    ):
+        s.closest(np.zeros((2, 3)))
+    with pytest.raises(ValueError, match=r"points.*finite"):
+        s.closest(np.array([[0.0, np.nan]]))

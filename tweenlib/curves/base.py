@@ -32,6 +32,7 @@ import numpy as np
 from tweenlib._validate import END_DUST, finite_array, real, suggest
 from tweenlib.curves import continuity as joins
 from tweenlib.curves import geometry
+from tweenlib.curves._closest import ClosestIndex
 from tweenlib.curves._input import as_point, read_only
 from tweenlib.curves._length import curve_length
 from tweenlib.curves._poly import PiecewisePoly
@@ -56,9 +57,9 @@ class _Piecewise:
         "_flat0",
         "_flat1",
         "_flat2",
-        "_hull",
         "_len",
         "_n",
+        "_nearest",
         "_poly",
     )
     _param = "t"
@@ -75,7 +76,7 @@ class _Piecewise:
         self._ends_t = poly.end_tuples
         self._arc: ArcTable | None = None
         self._len: float | None = None  # lazy, like the table; the table keeps it
-        self._hull: tuple[FloatArray, FloatArray] | None = None
+        self._nearest: ClosestIndex | None = None
 
     # -- pickling: the generated Horner functions cannot be pickled, so rebuild them -------
     #: What _init_poly sets (every slot of this class) and a Spline's segment cache.
@@ -423,11 +424,19 @@ class _Piecewise:
         idx = np.minimum(t.astype(np.intp), self._n - 1)
         return self._poly.batch(0, idx, t - idx)  # no wrap: t = n is the closing end point
 
-    def _closest(self, point: Any) -> tuple[int, float, float]:
-        q = as_point("point", point, self._poly.dim)
-        if self._hull is None:
-            self._hull = geometry.hull_boxes(self._poly.coefs[0])  # lazy, like the arc table
-        return geometry.closest_segments(self._poly.coefs[0], self._poly.ends, q, self._hull)
+    def _closest(self, point: Any) -> tuple[Any, Any, Any]:
+        """``(segment, u, distance)``, each an array for an ``(m, dim)`` array of points."""
+        if self._nearest is None:
+            self._nearest = ClosestIndex(self._poly)  # lazy, like the arc table
+        if isinstance(point, np.ndarray) and point.ndim == 2:
+            dim = self._poly.dim
+            if point.shape[1] != dim or point.dtype.kind not in "fiu":
+                raise ValueError(
+                    f"points must be an (m, {dim}) array of numbers, got shape {point.shape} "
+                    f"and dtype {point.dtype}"
+                )
+            return self._nearest.batch(finite_array("points", point))
+        return self._nearest.scalar(as_point("point", point, self._poly.dim))
 
 
 class Curve(_Piecewise):
@@ -439,8 +448,10 @@ class Curve(_Piecewise):
     __slots__ = ()
     curve = _Piecewise.evaluate
 
-    def closest(self, point: Any) -> float:
-        """The ``t`` of the curve point nearest to ``point`` (roots of (P − q)·P' = 0).
+    def closest(self, point: Any) -> Any:
+        """The ``t`` of the curve point nearest to ``point`` (a root of (P − q)·P' = 0 or an
+        end; :mod:`tweenlib.curves._closest`); an ``(m, dim)`` array of points gives the
+        ``(m,)`` array of their ``t``.
 
         >>> from tweenlib.curves import LinearBezier
         >>> LinearBezier((0, 0), (4, 0)).closest((1, 5))
@@ -552,8 +563,9 @@ class Spline(_Piecewise):
         rtol = real("rtol", rtol)
         return joins.geometric(self._poly, self._joins(), self.continuity(rtol), rtol)
 
-    def closest(self, point: Any) -> tuple[float, float]:
-        """``(spline_t, distance)`` of the spline point nearest to ``point``.
+    def closest(self, point: Any) -> tuple[Any, Any]:
+        """``(spline_t, distance)`` of the spline point nearest to ``point``; an ``(m, dim)``
+        array of points gives two ``(m,)`` arrays.
 
         >>> from tweenlib.curves import HermiteSpline
         >>> HermiteSpline([(0, 0), (1, 0), (2, 0)], [(1, 0)] * 3).closest((1.5, 2))

@@ -178,7 +178,8 @@ def closest_segments(
     q: Sequence[float],
     boxes: tuple[FloatArray, FloatArray] | None = None,
 ) -> tuple[int, float, float]:
-    """``(segment, u, distance)`` of the point of the segments nearest to ``q``.
+    """``(segment, u, distance)`` of the point of the segments nearest to ``q``, by every
+    real root (the exhaustive reference; ``closest`` uses :mod:`tweenlib.curves._closest`).
 
     Candidates per segment: u = 0, u = 1 and the real roots in [0, 1] of
     g(u) = (P(u) − q) · P'(u); ties go to the earliest segment and smallest u. With

@@ -1,0 +1,528 @@
+"""The closest point of a piecewise polynomial to query points (internal; used by ``closest``).
+
+The point ``P(u)`` nearest to ``q`` minimises ``f(u) = |P(u) − q|²``; inside a segment it
+is a root of ``g = f'/2 = (P − q)·P'``, where ``g' = |P'|² + (P − q)·P''`` > 0. Instead of
+all real roots of the degree-(2n − 1) ``g`` (companion matrix: tens of microseconds), each
+segment is cut into ``PIECES`` pieces, with data built once per curve (lazily, like the
+arc table):
+
+- a centre ``c = P(mid)`` on the curve and a radius ``r`` (the largest distance from ``c``
+  to the piece's Bezier control points: the piece lies in their convex hull), so
+  ``|q − c| − r`` bounds the piece's distance from below and ``|q − c|`` the curve's from
+  above: only pieces whose lower bound does not pass the best upper bound are visited,
+  nearest first, until the bounds pass the best point found;
+- the Bernstein coefficients, on the piece, of the two parts of ``g'`` that do not depend
+  on ``q``: ``α = |P'|² + (P − c)·P''`` and ``π = P''``, so that for a query
+  ``g' = α − (q − c)·π`` has the Bernstein coefficients ``β_j = α_j − (q − c)·π_j``
+  (a handful of products). All ``β_j > 0`` proves ``g' > 0`` on the piece: a Bernstein
+  polynomial lies within the range of its coefficients (Farin, *Curves and Surfaces for
+  CAGD*).
+
+Where ``g' > 0`` the piece is convex in ``f``: its minimum is an end (``g(a) >= 0`` or
+``g(b) <= 0``) or the one root of ``g`` between, found by Newton's method guarded by the
+bisection bracket ``g(lo) < 0 < g(hi)`` (quadratic convergence; at a cusp ``g'`` is
+``(P − q)·P'' != 0``, so the parameter there is exact to rounding, not to ``eps^(1/3)``).
+All ``β_j < 0``: concave, the minimum is an end. Otherwise (``q`` near the piece's evolute)
+``β`` is split in half by de Casteljau's algorithm, exactly, and each half tested again,
+down to ``MAX_DEPTH`` halvings, where the ends and the centre stand for it.
+
+The scalar path visits pieces in pure Python with one generated evaluator of ``(f, g, g')``
+(numpy only for the bounds over all pieces); the batch path runs the same tests and Newton
+steps on arrays of (query, piece) pairs, a block of queries at a time.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from tweenlib.curves._poly import PiecewisePoly, bezier_from_power
+from tweenlib.typing import FloatArray
+
+__all__ = ["MAX_DEPTH", "PIECES", "ClosestIndex"]
+
+#: Pieces a segment is cut into for the bounds (measured: 4 balances pruning and visits).
+PIECES = 8
+#: Halvings of a piece that is neither convex nor concave, at most.
+MAX_DEPTH = 40
+#: Newton steps at most (the bracket halves whenever a step leaves it).
+MAX_ITER = 60
+#: Queries a block of the batch path (keeps the distance matrix in cache).
+BLOCK = 1024
+#: A Newton result this close to an end (× the piece width) is compared with the end.
+SNAP = 1e-6
+#: Halvings the batch path makes on arrays before the scalar halving takes what is left.
+VECTOR_HALVINGS = 8
+
+#: A generated evaluator: (flat coefficients, u, q) -> (f, g, g').
+FgFn = Any
+
+
+@lru_cache(maxsize=32)
+def fg_fn(deg: int, dim: int) -> FgFn:
+    """``(f, g, g')`` at ``u`` for one segment's flat power coefficients (the order
+    :func:`~tweenlib.curves._poly.horner_fn` reads) and a point ``q``, pure Python.
+
+    Horner with derivatives, unrolled: P, P' and P''/2 in one pass per coordinate.
+
+    >>> fg_fn(1, 1)((0.0, 2.0), 0.25, (1.0,))   # P = 2u, q = 1: f = 0.25, g = −1, g' = 4
+    (0.25, -1.0, 4.0)
+    """
+    k1 = deg + 1
+    lines = ["def _fg(c, u, q):"]
+    f_terms, g_terms, gp_terms = [], [], []
+    for d in range(dim):
+        p, v, a = f"p{d}", f"v{d}", f"a{d}"
+        lines.append(f"    {p} = c[{d * k1 + deg}]")
+        lines.append(f"    {v} = 0.0")
+        lines.append(f"    {a} = 0.0")
+        for k in range(deg - 1, -1, -1):
+            lines.append(f"    {a} = {a} * u + {v}")
+            lines.append(f"    {v} = {v} * u + {p}")
+            lines.append(f"    {p} = {p} * u + c[{d * k1 + k}]")
+        lines.append(f"    e{d} = {p} - q[{d}]")
+        f_terms.append(f"e{d} * e{d}")
+        g_terms.append(f"e{d} * {v}")
+        gp_terms.append(f"{v} * {v} + 2.0 * e{d} * {a}")
+    lines.append(
+        f"    return ({' + '.join(f_terms)}, {' + '.join(g_terms)}, {' + '.join(gp_terms)})"
+    )
+    namespace: dict[str, Any] = {}
+    exec("\n".join(lines) + "\n", namespace)  # trusted source: built above from integers
+    return namespace["_fg"]
+
+
+class ClosestIndex:
+    """Pieces, centres, radii and the ``g'`` certificates of one piecewise polynomial."""
+
+    __slots__ = (
+        "_alpha",
+        "_centres",
+        "_complex",
+        "_fg",
+        "_flat",
+        "_mid",
+        "_pi",
+        "_pieces",
+        "_poly",
+        "_r",
+        "_rows",
+        "_segs",
+        "_speed",
+    )
+
+    def __init__(self, poly: PiecewisePoly) -> None:
+        self._poly = poly
+        n, deg, dim = poly.n_seg, poly.deg, poly.dim
+        seg = np.repeat(np.arange(n), PIECES)
+        a = np.tile(np.arange(PIECES) / PIECES, n)
+        h = 1.0 / PIECES
+        mid = a + 0.5 * h
+        # The piece's own power form in w in [0, 1] about its centre: P(a + h w) − c.
+        centres = np.ascontiguousarray(poly.batch(0, seg, mid, ends=False))
+        local = np.stack(
+            [
+                poly.batch(k, seg, mid, ends=False) * ((0.5 * h) ** k / math.factorial(k))
+                for k in range(deg + 1)
+            ],
+            axis=1,
+        )  # Taylor at the centre in v = 2w − 1 ∈ [−1, 1]
+        local[:, 0] = 0.0
+        rel = _shift_to_unit(local)  # power form in w of P − c
+        self._r = np.sqrt((bezier_from_power(rel) ** 2).sum(axis=2)).max(axis=1)
+        vel = rel[:, 1:] * np.arange(1, deg + 1)[None, :, None]  # dP/dw
+        speed = np.sqrt((bezier_from_power(vel) ** 2).sum(axis=2)).max(axis=1)  # >= |dP/dw|
+        acc = vel[:, 1:] * np.arange(1, deg)[None, :, None]  # d²P/dw²
+        top = 2 * deg - 2  # degree of g'
+        alpha = _product(vel, vel) + _product(rel, acc) if deg > 1 else _product(vel, vel)
+        self._alpha = bezier_from_power(_pad(alpha, top + 1))[:, :, 0]  # (K, top + 1)
+        self._pi = bezier_from_power(_pad(acc, top + 1))  # (K, top + 1, dim)
+        self._centres = centres
+        self._complex = centres.view(np.complex128)[:, 0].copy() if dim == 2 else None
+        self._mid = (
+            centres,
+            poly.batch(1, seg, mid, ends=False),
+        )
+        self._pieces = (seg, a)
+        self._speed = speed
+        # Segment circles for the first cut of the batch path: centre P(1/2), radius to
+        # the farthest Bezier control point.
+        seg_ids = np.arange(n)
+        seg_centres = np.ascontiguousarray(poly.batch(0, seg_ids, np.full(n, 0.5), ends=False))
+        seg_ctrl = bezier_from_power(poly.coefs[0])
+        self._segs = (
+            seg_centres,
+            np.sqrt(((seg_ctrl - seg_centres[:, None]) ** 2).sum(axis=2)).max(axis=1),
+        )
+        self._fg = fg_fn(deg, dim)
+        self._flat = poly.flats[0]
+        self._rows = list(
+            zip(
+                seg.tolist(),
+                a.tolist(),
+                centres.tolist(),
+                self._alpha.tolist(),
+                [tuple(map(tuple, pk)) for pk in self._pi.transpose(0, 2, 1).tolist()],
+                speed.tolist(),
+                strict=True,
+            )
+        )
+
+    # -- scalar ----------------------------------------------------------------------------
+    def scalar(self, q: tuple[float, ...]) -> tuple[int, float, float]:
+        """``(segment, u, distance)`` of the point nearest to ``q``; ties: earliest."""
+        if self._complex is not None:  # 2-D: centres as x + iy, distances by one abs
+            d = np.abs(self._complex - complex(q[0], q[1]))
+        else:
+            diff = self._centres - np.asarray(q)
+            d = np.sqrt(np.einsum("kd,kd->k", diff, diff))
+        lb = d - self._r
+        cand = np.flatnonzero(lb <= float(d.min()) * (1.0 + 1e-12)).tolist()
+        lbs = lb.take(cand).tolist()
+        best = (math.inf, 0, 0.0)  # (f, segment, u)
+        h = 1.0 / PIECES
+        for low, k in sorted(zip(lbs, cand, strict=True)):
+            if low > 0.0 and low * low > best[0] * (1.0 + 1e-12):
+                break
+            seg, a, c, alpha, pi, speed = self._rows[k]
+            e = [x - y for x, y in zip(q, c, strict=True)]
+            if len(e) == 2:
+                e0, e1 = e
+                px, py = pi
+                beta = [al - e0 * x - e1 * y for al, x, y in zip(alpha, px, py, strict=True)]
+            else:
+                beta = [
+                    al - sum(x * y for x, y in zip(e, p, strict=True))
+                    for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
+                ]
+            best = self._piece(q, seg, a, h, beta, speed, 0, best)
+        _, seg, u = best
+        return seg, u, math.dist(self._poly.scalar(0, seg, u), q)  # no underflow of f
+
+    def _piece(
+        self,
+        q: tuple[float, ...],
+        seg: int,
+        a: float,
+        h: float,
+        beta: list[float],
+        speed: float,
+        depth: int,
+        best: tuple[float, int, float],
+    ) -> tuple[float, int, float]:
+        """The best of ``best`` and the minimum over ``[a, a + h]`` of segment ``seg``:
+        ``beta`` holds the Bernstein coefficients of ``g'`` there and ``speed`` bounds
+        ``|dP/dw|`` in the units of the width (module docstring)."""
+        fg, flat = self._fg, self._flat[seg]
+        b = a + h
+        if min(beta) > 0.0:
+            return _better(best, self._convex(q, seg, a, b))
+        if max(beta) < 0.0:  # concave: an end
+            best = _better(best, (fg(flat, a, q)[0], seg, a))
+            return _better(best, (fg(flat, b, q)[0], seg, b))
+        # Near the evolute: halve, keeping the centre as a candidate and skipping a half
+        # whose points are all farther than the best one (|P − P(mid)| <= speed / 2).
+        mid = a + 0.5 * h
+        fm = fg(flat, mid, q)[0]
+        best = _better(best, (fm, seg, mid))
+        if depth == 0:  # the ends too: where g' vanishes at an end (a stop) halving
+            for end in (a, b):  # approaches it only to 2^-depth
+                best = _better(best, (fg(flat, end, q)[0], seg, end))
+        reach = 0.5 * speed
+        if depth >= MAX_DEPTH or reach <= 1e-13 * math.sqrt(fm):
+            return best
+        left, right = _halves(beta)
+        for start, half in ((a, left), (mid, right)):
+            centre = fg(flat, start + 0.25 * h, q)[0]
+            gap = math.sqrt(centre) - 0.25 * speed
+            if gap <= 0.0 or gap * gap <= best[0]:
+                best = self._piece(q, seg, start, 0.5 * h, half, 0.5 * speed, depth + 1, best)
+        return best
+
+    def _convex(
+        self, q: tuple[float, ...], seg: int, a: float, b: float
+    ) -> tuple[float, int, float]:
+        """``(f, seg, u)`` minimising ``f`` on ``[a, b]`` where ``g' > 0``: Newton from the
+        middle on the bracket [a, b]; an end is evaluated only when a step would leave
+        through it (``g`` increases, so ``g(a) >= 0`` or ``g(b) <= 0`` puts the minimum
+        there), and a step that leaves the bracket ``g(lo) < 0 < g(hi)`` bisects."""
+        fg, flat = self._fg, self._flat[seg]
+        lo, hi = a, b
+        u = 0.5 * (a + b)
+        f, g, gp = fg(flat, u, q)
+        for _ in range(MAX_ITER):
+            if g > 0.0:
+                hi = u
+            elif g < 0.0:
+                lo = u
+            else:
+                break
+            nxt = u - g / gp
+            if nxt <= a or nxt >= b:
+                end = a if nxt <= a else b
+                if end in (lo, hi):  # the end is still a bracket end: test it
+                    fe, ge, _ = fg(flat, end, q)
+                    if (ge >= 0.0) if end == a else (ge <= 0.0):
+                        return fe, seg, end
+                    lo, hi = (end, hi) if end == a else (lo, end)
+                nxt = 0.5 * (lo + hi)
+            elif not lo < nxt < hi:
+                nxt = 0.5 * (lo + hi)  # bisect when Newton leaves the bracket
+            if nxt == u:
+                break
+            step = nxt - u
+            u = nxt
+            f, g, gp = fg(flat, u, q)
+            if abs(step) <= 4e-16 * max(1.0, abs(u)):
+                break
+        # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
+        # close is compared directly.
+        for end in (a, b):
+            if abs(u - end) <= SNAP * (b - a):
+                fe = fg(flat, end, q)[0]
+                if fe <= f:
+                    return fe, seg, end
+        return f, seg, u
+
+    # -- batch -----------------------------------------------------------------------------
+    def batch(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
+        """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``."""
+        m = Q.shape[0]
+        seg_out = np.zeros(m, dtype=np.intp)
+        u_out, d_out = np.zeros(m), np.zeros(m)
+        for start in range(0, m, BLOCK):
+            s, u, d = self._block(Q[start : start + BLOCK])
+            seg_out[start : start + BLOCK], u_out[start : start + BLOCK] = s, u
+            d_out[start : start + BLOCK] = d
+        return seg_out, u_out, d_out
+
+    def _block(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
+        poly, C, R = self._poly, self._centres, self._r
+        S, RS = self._segs
+        # 1. Segments: their centres are curve points, so the nearest bounds the answer.
+        origin = S.mean(axis=0)  # centred: the squared-distance expansion cancels less
+        Qc, Sc = Q - origin, S - origin
+        d2 = (Qc * Qc).sum(axis=1)[:, None] + (Sc * Sc).sum(axis=1)[None, :] - 2.0 * (Qc @ Sc.T)
+        d = np.sqrt(np.maximum(d2, 0.0))
+        # the expansion rounds by up to ~sqrt(eps)·size near d = 0: prune with slack
+        slack = 1e-6 * (float(np.abs(Sc).max()) + float(RS.max()) + 1e-300)
+        qi, si = np.nonzero(d - RS[None, :] <= (d.min(axis=1) + slack)[:, None])
+        # 2. Their pieces, by exact differences.
+        qi = np.repeat(qi, PIECES)
+        pk = (si[:, None] * PIECES + np.arange(PIECES)[None, :]).ravel()
+        q = Q[qi]
+        e = q - C[pk]
+        dist = np.sqrt((e * e).sum(axis=1))
+        ub = np.full(Q.shape[0], np.inf)
+        np.minimum.at(ub, qi, dist)
+        keep = np.flatnonzero(dist - R[pk] <= ub[qi] * (1.0 + 1e-12))
+        qi, pk, q, e = qi[keep], pk[keep], q[keep], e[keep]
+        seg_all, a_all = self._pieces
+        seg, a = seg_all[pk], a_all[pk]
+        h = np.full(seg.size, 1.0 / PIECES)
+        beta = self._alpha[pk] - np.einsum("pjd,pd->pj", self._pi[pk], e)
+        coef_all = poly.coefs[0]
+        speeds = self._speed  # |dP/dw| bound of each piece, w over the whole piece
+        best = np.full(Q.shape[0], np.inf)  # per query, the least f found so far
+        found: list[tuple[Any, ...]] = []  # (query, segment, u, f) of solved rows
+        for depth in range(VECTOR_HALVINGS + 1):  # the scalar path's halving, on arrays
+            convex, concave = (beta > 0.0).all(axis=1), (beta < 0.0).all(axis=1)
+            coef = coef_all[seg]  # (rows, k1, dim)
+            ends = np.flatnonzero(concave)
+            if ends.size:
+                fa = _fg_rows(coef[ends], a[ends], q[ends])[0]
+                fb = _fg_rows(coef[ends], a[ends] + h[ends], q[ends])[0]
+                take_a = fa <= fb
+                uu = np.where(take_a, a[ends], a[ends] + h[ends])
+                found.append((qi[ends], seg[ends], uu, np.where(take_a, fa, fb)))
+            rows = np.flatnonzero(convex)
+            if rows.size:
+                uu, ff = _convex_rows(coef[rows], a[rows], a[rows] + h[rows], q[rows])
+                found.append((qi[rows], seg[rows], uu, ff))
+            more = np.flatnonzero(~(convex | concave))
+            if not more.size:
+                break
+            mid = a[more] + 0.5 * h[more]  # keep the centre as a candidate, then halve
+            fm = _fg_rows(coef[more], mid, q[more])[0]
+            found.append((qi[more], seg[more], mid, fm))
+            if depth == 0:  # and the ends, as the scalar path does
+                for end in (a[more], a[more] + h[more]):
+                    found.append((qi[more], seg[more], end, _fg_rows(coef[more], end, q[more])[0]))
+            for r in found[-5:]:
+                np.minimum.at(best, r[0], r[3])
+            left, right = _halves_rows(beta[more])
+            qi, seg, pk = _twice(qi, more), _twice(seg, more), _twice(pk, more)
+            q = _twice(q, more)
+            a = np.concatenate([a[more], mid])
+            h = np.concatenate([h[more], h[more]]) * 0.5
+            beta = np.concatenate([left, right])
+            # a half whose points are all farther than its query's best point is skipped:
+            # |P − P(centre)| <= speed · h / 2 about the half's centre (the scalar prune)
+            fc = _fg_rows(coef_all[seg], a + 0.5 * h, q)[0]
+            gap = np.sqrt(fc) - (0.5 * PIECES) * speeds[pk] * h
+            near = (gap <= 0.0) | (gap * gap <= best[qi])
+            qi, seg, q, pk, a, h, beta = (x[near] for x in (qi, seg, q, pk, a, h, beta))
+            if not qi.size:
+                break
+        else:  # still neither convex nor concave: the scalar halving takes them
+            for k in range(qi.size):
+                speed = float(speeds[pk[k]]) * float(h[k]) * PIECES  # |dP/dw| bound
+                solved = self._piece(
+                    tuple(q[k].tolist()),
+                    int(seg[k]),
+                    float(a[k]),
+                    float(h[k]),
+                    beta[k].tolist(),
+                    speed,
+                    0,
+                    (math.inf, 0, 0.0),
+                )
+                found.append(
+                    (
+                        qi[k : k + 1],
+                        np.array([solved[1]]),
+                        np.array([solved[2]]),
+                        np.array([solved[0]]),
+                    )
+                )
+        cols: list[Any] = [np.concatenate([r[i] for r in found]) for i in range(4)]
+        qi, seg, u, f = cols
+        # per query, the pair of least f (ties as _better: an end, then the earliest)
+        order = np.lexsort((u, seg, (u != 0.0) & (u != 1.0), f, qi))
+        first = np.ones(order.size, dtype=bool)
+        first[1:] = qi[order][1:] != qi[order][:-1]
+        pick = order[first]
+        seg, u = seg[pick], u[pick]
+        diff = self._poly.batch(0, seg, u) - Q
+        return seg, u, np.hypot.reduce(diff, axis=1) if Q.shape[1] > 1 else np.abs(diff[:, 0])
+
+
+def _twice(x: Any, rows: Any) -> Any:
+    """``x[rows]`` twice over (the two halves of each row)."""
+    return np.concatenate([x[rows], x[rows]])
+
+
+def _halves_rows(beta: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """:func:`_halves` on rows of Bernstein coefficients ``(m, k)``."""
+    left, right = [beta[:, 0]], [beta[:, -1]]
+    row = beta
+    while row.shape[1] > 1:
+        row = 0.5 * (row[:, :-1] + row[:, 1:])
+        left.append(row[:, 0])
+        right.append(row[:, -1])
+    return np.stack(left, axis=1), np.stack(right[::-1], axis=1)
+
+
+def _shift_to_unit(taylor: FloatArray) -> FloatArray:
+    """Power coefficients in ``w`` of a polynomial given in ``v = 2w − 1`` (rows (K, k, dim))."""
+    k = taylor.shape[1]
+    M = np.zeros((k, k))  # (2w − 1)^j = Σ_i C(j, i) 2^i (−1)^(j−i) w^i
+    for j in range(k):
+        for i in range(j + 1):
+            M[i, j] = math.comb(j, i) * 2.0**i * (-1.0) ** (j - i)
+    out: FloatArray = np.einsum("ij,kjd->kid", M, taylor)
+    return out
+
+
+def _product(x: FloatArray, y: FloatArray) -> FloatArray:
+    """``Σ_d x_d(w) y_d(w)`` as power coefficients ``(K, n + m − 1, 1)``."""
+    out = np.zeros((x.shape[0], x.shape[1] + y.shape[1] - 1, 1))
+    for i in range(x.shape[1]):
+        for j in range(y.shape[1]):
+            out[:, i + j, 0] += (x[:, i] * y[:, j]).sum(axis=1)
+    return out
+
+
+def _pad(c: FloatArray, k: int) -> FloatArray:
+    """Power coefficients padded with zero rows to ``k`` (the same polynomial)."""
+    out = np.zeros((c.shape[0], k, c.shape[2]))
+    out[:, : c.shape[1]] = c
+    return out
+
+
+def _halves(beta: list[float]) -> tuple[list[float], list[float]]:
+    """Bernstein coefficients of the two halves (de Casteljau at 1/2)."""
+    left, right = [beta[0]], [beta[-1]]
+    row = beta
+    while len(row) > 1:
+        row = [0.5 * (x + y) for x, y in itertools.pairwise(row)]
+        left.append(row[0])
+        right.append(row[-1])
+    return left, right[::-1]
+
+
+def _better(
+    best: tuple[float, int, float], new: tuple[float, int, float]
+) -> tuple[float, int, float]:
+    """The smaller ``f``; on a tie a segment end (an exact knot rather than a parameter
+    whose point rounds onto it, as beside a stop), then the earlier ``(segment, u)``."""
+    if new[0] != best[0]:
+        return new if new[0] < best[0] else best
+    key_new = (new[2] not in (0.0, 1.0), new[1], new[2])
+    key_best = (best[2] not in (0.0, 1.0), best[1], best[2])
+    return new if key_new < key_best else best
+
+
+def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray, ...]:
+    """:func:`fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u`` ``(m,)``, ``q`` ``(m, dim)``."""
+    deg = coef.shape[1] - 1
+    f = np.zeros(u.shape)
+    g = np.zeros(u.shape)
+    gp = np.zeros(u.shape)
+    for d in range(coef.shape[2]):
+        p = coef[:, deg, d].copy()
+        v = np.zeros(u.shape)
+        acc = np.zeros(u.shape)
+        for k in range(deg - 1, -1, -1):
+            acc = acc * u + v
+            v = v * u + p
+            p = p * u + coef[:, k, d]
+        e = p - q[:, d]
+        f += e * e
+        g += e * v
+        gp += v * v + 2.0 * e * acc
+    return f, g, gp
+
+
+def _convex_rows(
+    coef: FloatArray, a: FloatArray, b: FloatArray, q: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """:meth:`ClosestIndex._convex` on rows, each row stopping as it would there."""
+    fa, ga, _ = _fg_rows(coef, a, q)
+    fb, gb, _ = _fg_rows(coef, b, q)
+    u = np.where(ga >= 0.0, a, b)
+    f = np.where(ga >= 0.0, fa, fb)
+    act = np.flatnonzero((ga < 0.0) & (gb > 0.0))
+    if not act.size:
+        return u, f
+    lo, hi = a[act], b[act]
+    x = 0.5 * (lo + hi)
+    ca, qa = coef[act], q[act]
+    fx, gx, gpx = _fg_rows(ca, x, qa)
+    going = np.ones(act.size, dtype=bool)
+    for _ in range(MAX_ITER):
+        hi = np.where(going & (gx > 0.0), x, hi)
+        lo = np.where(going & (gx < 0.0), x, lo)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nxt = x - gx / gpx
+        nxt = np.where((lo < nxt) & (nxt < hi), nxt, 0.5 * (lo + hi))
+        stop = (gx == 0.0) | (nxt == x) | (hi - lo <= 4e-16 * np.maximum(1.0, np.abs(x)))
+        going &= ~stop
+        if not going.any():
+            break
+        x = np.where(going, nxt, x)
+        rows = np.flatnonzero(going)
+        fr, gr, gpr = _fg_rows(ca[rows], x[rows], qa[rows])
+        fx[rows], gx[rows], gpx[rows] = fr, gr, gpr
+    u[act], f[act] = x, fx
+    for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
+        close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
+        if close.size:
+            fe = _fg_rows(coef[close], end[close], q[close])[0]
+            take = fe <= f[close]
+            u[close[take]], f[close[take]] = end[close[take]], fe[take]
+    return u, f
