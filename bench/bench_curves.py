@@ -30,6 +30,7 @@ HAND_STEPS = 32  # chords a segment in the hand-written lookup tables
 HAND_FINE = 1024
 T_ONE = 23.456
 LENGTH_CURVES = 2000
+CLOSEST_BATCH = 10_000
 
 
 def _interleaved(
@@ -413,6 +414,64 @@ def _fresh_length() -> str:
     )
 
 
+def _closest(ours: Any, P: Any) -> str:
+    """``closest(point)`` on the 50-point spline: one query, and a batch of 1e4."""
+    from tweenlib.curves.geometry import closest_segments, hull_boxes
+
+    rng = np.random.default_rng(13)
+    lo, hi = P.min(axis=0) - 20.0, P.max(axis=0) + 20.0
+    Q = rng.uniform(lo, hi, size=(CLOSEST_BATCH, 2))
+    singles = [tuple(map(float, q)) for q in Q[:200]]
+    coef = ours.coefficients
+    ends = np.vstack([coef[1:, 0], ours.knots[-1:]])  # each segment's end: the next start
+    ours.closest(singles[0])  # builds the pieces (lazily, once per curve)
+
+    def one_each() -> None:
+        for q in singles:
+            ours.closest(q)
+
+    boxes = hull_boxes(coef)
+
+    def roots_each() -> None:  # the previous method: real roots of the degree-5 equation
+        for q in singles[:20]:  # on every segment whose control-point box is near enough
+            closest_segments(coef, ends, q, boxes)
+
+    times = _interleaved(
+        {"one": one_each, "batch": lambda: ours.closest(Q), "roots": roots_each},
+        rounds=5,
+        min_time=0.05,
+    )
+    one, batch = times["one"] / len(singles), times["batch"] / CLOSEST_BATCH
+    roots = times["roots"] / 20
+    # accuracy: a dense brute force (2e4 samples a segment, then a bounded refinement)
+    t = np.linspace(0.0, float(ours.n_segments), ours.n_segments * 20_000 + 1)
+    pts = ours(t)
+    err = 0.0
+    for q in singles[:40]:
+        d_ours = ours.closest(q)[1]
+        d_brute = float(np.sqrt(((pts - np.asarray(q)) ** 2).sum(axis=1)).min())
+        err = max(err, d_ours - d_brute)
+    rows = [
+        ["ours `closest(point)`, one query", us(one), "1"],
+        [f"ours `closest(points)`, a batch of {CLOSEST_BATCH:.0e}, per query", us(batch), ""],
+        [
+            "previous method: box-pruned segments, all real roots (`np.roots`)",
+            us(roots),
+            ratio(one, roots),
+        ],
+    ]
+    goal = "met" if one <= 10e-6 and batch <= 2e-6 else "NOT met"
+    return (
+        "### Closest point on the 50-point spline\n\n"
+        + table(["call", "µs", "ours / this"], rows)
+        + f"\n\nGoal ≤ 10 µs a query and ≤ 2 µs a query in a batch of 1e4: {goal}. "
+        f"Ours is never farther than a dense brute force (2e4 samples a segment) by more than "
+        f"{err:.1e} (negative: closer) over 40 queries, random in the box around the curve "
+        "plus 20. Pieces pruned by centre and radius, convexity certified by the Bernstein "
+        "coefficients of g' and Newton on (P − q)·P' guarded by a bracket."
+    )
+
+
 def run() -> str:
     """All the tables as Markdown."""
     P = _points()
@@ -433,6 +492,7 @@ def run() -> str:
             _batch(ours, P, V),
             _constant_speed(build, P),
             _fresh_length(),
+            _closest(ours, P),
         ]
     )
 
