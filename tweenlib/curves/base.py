@@ -32,7 +32,9 @@ import numpy as np
 from tweenlib._validate import END_DUST, finite_array, real, suggest
 from tweenlib.curves import continuity as joins
 from tweenlib.curves import geometry, intersect, intersect_lines
+from tweenlib.curves._closest import ClosestIndex
 from tweenlib.curves._input import as_point, read_only
+from tweenlib.curves._length import curve_length
 from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.curves.arclength import ArcTable
 from tweenlib.typing import FloatArray
@@ -55,8 +57,9 @@ class _Piecewise:
         "_flat0",
         "_flat1",
         "_flat2",
-        "_hull",
+        "_len",
         "_n",
+        "_nearest",
         "_poly",
     )
     _param = "t"
@@ -72,7 +75,8 @@ class _Piecewise:
         self._flat0, self._flat1, self._flat2 = poly.flats[:3]
         self._ends_t = poly.end_tuples
         self._arc: ArcTable | None = None
-        self._hull: tuple[FloatArray, FloatArray] | None = None
+        self._len: float | None = None  # lazy, like the table; the table keeps it
+        self._nearest: ClosestIndex | None = None
 
     # -- pickling: the generated Horner functions cannot be pickled, so rebuild them -------
     #: What _init_poly sets (every slot of this class) and a Spline's segment cache.
@@ -290,7 +294,7 @@ class _Piecewise:
     # -- arc length ------------------------------------------------------------------------
     def _table(self) -> ArcTable:
         if self._arc is None:
-            self._arc = ArcTable(self._poly)  # lazy: built on first use, then cached
+            self._arc = ArcTable(self._poly, self.length)  # lazy: built on first use, cached
         return self._arc
 
     def _scalar_pieces(self) -> tuple[Any, Any, Any, Any, Any, int]:
@@ -302,13 +306,16 @@ class _Piecewise:
 
     @property
     def length(self) -> float:
-        """Arc length (adaptive Gauss–Legendre, see :mod:`tweenlib.curves.arclength`).
+        """Arc length (adaptive Gauss–Kronrod, see :mod:`tweenlib.curves.arclength`); needs
+        no arc-length table, which only distance queries build.
 
         >>> from tweenlib.curves import LinearBezier
         >>> round(LinearBezier((0, 0), (3, 4)).length, 12)
         5.0
         """
-        return self._table().length
+        if self._len is None:
+            self._len = curve_length(self._poly)
+        return self._len
 
     def distance_at(self, t: Any) -> Any:
         """Arc length ``∫_0^t |P'|`` from the start to ``t`` (closed splines: within one lap).
@@ -417,11 +424,19 @@ class _Piecewise:
         idx = np.minimum(t.astype(np.intp), self._n - 1)
         return self._poly.batch(0, idx, t - idx)  # no wrap: t = n is the closing end point
 
-    def _closest(self, point: Any) -> tuple[int, float, float]:
-        q = as_point("point", point, self._poly.dim)
-        if self._hull is None:
-            self._hull = geometry.hull_boxes(self._poly.coefs[0])  # lazy, like the arc table
-        return geometry.closest_segments(self._poly.coefs[0], self._poly.ends, q, self._hull)
+    def _closest(self, point: Any) -> tuple[Any, Any, Any]:
+        """``(segment, u, distance)``, each an array for an ``(m, dim)`` array of points."""
+        if self._nearest is None:
+            self._nearest = ClosestIndex(self._poly)  # lazy, like the arc table
+        if isinstance(point, np.ndarray) and point.ndim == 2:
+            dim = self._poly.dim
+            if point.shape[1] != dim or point.dtype.kind not in "fiu":
+                raise ValueError(
+                    f"points must be an (m, {dim}) array of numbers, got shape {point.shape} "
+                    f"and dtype {point.dtype}"
+                )
+            return self._nearest.batch(finite_array("points", point))
+        return self._nearest.scalar(as_point("point", point, self._poly.dim))
 
     # -- intersections, editing, offsets, frames: thin doors to their own modules ----------
     def intersections(self, other: _Piecewise) -> list[tuple[float, float]]:
@@ -491,8 +506,10 @@ class Curve(_Piecewise):
     __slots__ = ()
     curve = _Piecewise.evaluate
 
-    def closest(self, point: Any) -> float:
-        """The ``t`` of the curve point nearest to ``point`` (roots of (P − q)·P' = 0).
+    def closest(self, point: Any) -> Any:
+        """The ``t`` of the curve point nearest to ``point`` (a root of (P − q)·P' = 0 or an
+        end; :mod:`tweenlib.curves._closest`); an ``(m, dim)`` array of points gives the
+        ``(m,)`` array of their ``t``.
 
         >>> from tweenlib.curves import LinearBezier
         >>> LinearBezier((0, 0), (4, 0)).closest((1, 5))
@@ -559,11 +576,20 @@ class Spline(_Piecewise):
     def _make_segment(self, i: int) -> Curve:
         """Segment ``i`` as a Bezier curve of the spline's degree (subclasses may override)."""
         from tweenlib.curves._poly import bezier_from_power
-        from tweenlib.curves.bezier import bezier_curve
 
         ctrl = bezier_from_power(self._poly.coefs[0][i : i + 1])[0]
         ctrl[0], ctrl[-1] = self._poly.coefs[0][i, 0], self._poly.ends[i]  # exact ends
-        return bezier_curve(ctrl)
+        return self._bezier_segment(ctrl, i)
+
+    def _bezier_segment(self, ctrl: FloatArray, i: int) -> Curve:
+        """A Bezier curve on control points ``ctrl`` that evaluates by segment ``i``'s own
+        polynomial: control points far from the origin are rounded to their ulps, and
+        differences of rounded points would lose the precision of the derivatives."""
+        from tweenlib.curves.bezier import bezier_curve
+
+        seg = bezier_curve(ctrl)
+        seg._init_poly(self._poly.coefs[0][i : i + 1], self._poly.ends[i : i + 1])
+        return seg
 
     def _joins(self) -> list[tuple[int, int]]:
         n = self._n
@@ -574,9 +600,9 @@ class Spline(_Piecewise):
         """Parametric order C^k (0, 1 or 2) reached at each join; -1 if the join has a gap.
 
         Join j is between segment j and the next (closed splines include the wrap join).
-        Derivative r of both sides must agree within ``rtol × size``, where size is the
-        larger of the two segments' Σ_k |c_k| over the derivative's power coefficients (the
-        scale its rounding error is relative to; at least 1e-280).
+        Derivative r of both sides must agree within ``rtol × size``, a size of the two
+        segments (the scale their rounding is relative to, see
+        :mod:`tweenlib.curves.continuity`), never of the vectors compared.
         C0: the segments meet; C1: velocities agree too; C2: accelerations too.
 
         >>> from tweenlib.curves import HermiteSpline
@@ -588,13 +614,16 @@ class Spline(_Piecewise):
     def geometric_continuity(self, rtol: float = joins.RTOL) -> list[int]:
         """Geometric order G^k (0, 1 or 2) at each join: unit tangent, then curvature vector.
 
-        A join can be G1 without being C1 (same direction, different speed).
+        A join can be G1 without being C1 (same direction, different speed), and C1
+        without being G1 (both velocities zero at a cusp): where the speed is zero the
+        tangents are their limits, as in :meth:`tangent`.
         """
         rtol = real("rtol", rtol)
         return joins.geometric(self._poly, self._joins(), self.continuity(rtol), rtol)
 
-    def closest(self, point: Any) -> tuple[float, float]:
-        """``(spline_t, distance)`` of the spline point nearest to ``point``.
+    def closest(self, point: Any) -> tuple[Any, Any]:
+        """``(spline_t, distance)`` of the spline point nearest to ``point``; an ``(m, dim)``
+        array of points gives two ``(m,)`` arrays.
 
         >>> from tweenlib.curves import HermiteSpline
         >>> HermiteSpline([(0, 0), (1, 0), (2, 0)], [(1, 0)] * 3).closest((1.5, 2))
