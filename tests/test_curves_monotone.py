@@ -67,7 +67,7 @@ def test_extremes_and_flat_keys_get_zero_slope(data: Any, method: str) -> None:
     m = MonotoneCubic(P, times=T, method=method)
     d = np.diff(P[:, 0])
     for i in range(1, len(P) - 1):
-        if d[i - 1] * d[i] <= 0.0:
+        if np.sign(d[i - 1]) * np.sign(d[i]) <= 0.0:  # (a product of tiny steps underflows)
             assert m.slopes[i, 0] == 0.0
 
 
