@@ -176,7 +176,52 @@ def _batch(ours: Any, P: Any, V: Any) -> str:
         + table(["call", "ms / batch", "ours / this"], rows)
         + f"\n\nPoints: ours {r_cold:.1f}× faster than scipy in a fresh process and "
         f"{r_warm:.1f}× once the allocator recycles large blocks (goal ≥ 3×: {goal}); max "
-        f"difference {agree:.1e}. Which state a game is in depends on what else it allocates."
+        f"difference {agree:.1e}. Which state a game is in depends on what else it allocates.\n\n"
+        + _fresh_batch()
+    )
+
+
+_FRESH = """
+import json, statistics, time
+import numpy as np
+from scipy.interpolate import CubicHermiteSpline
+from tweenlib.curves import CatmullRom
+rng = np.random.default_rng(2024)
+P = np.cumsum(rng.normal(size=(50, 2)) * 10.0, axis=0)
+ours = CatmullRom(P, ends="natural")
+theirs = CubicHermiteSpline(np.arange(50.0), P, np.asarray(ours.velocity(np.arange(50.0))))
+t = np.random.default_rng(5).random(100_000) * 49
+o, s = [], []
+for _ in range(15):
+    a = time.perf_counter(); ours(t); b = time.perf_counter(); theirs(t); c = time.perf_counter()
+    o.append(b - a); s.append(c - b)
+print(json.dumps([statistics.median(o), statistics.median(s)]))
+"""
+
+
+def _fresh_batch() -> str:
+    """1e5 points against scipy in new processes (nothing allocated before: the state a
+    game starts in), the median of 15 calls each, over 3 processes."""
+    import json
+    import subprocess
+    import sys
+
+    runs = [
+        json.loads(
+            subprocess.run(
+                [sys.executable, "-c", _FRESH], capture_output=True, text=True, check=True
+            ).stdout
+        )
+        for _ in range(3)
+    ]
+    o = statistics.median(r[0] for r in runs)
+    t = statistics.median(r[1] for r in runs)
+    goal = "met" if t / o >= 3 else "NOT met"
+    return (
+        f"In fresh processes (3 of them, 15 calls each, medians): ours {o * 1e3:.3g} ms, scipy "
+        f"{t * 1e3:.3g} ms: {t / o:.1f}× faster (goal ≥ 3×: {goal}). The batch path locates "
+        "and evaluates blocks of 8192 parameters in three reused 64 KB buffers, below the "
+        "allocator's mmap threshold, so only the result's pages are new."
     )
 
 

@@ -166,14 +166,20 @@ def _brute_force(spline: Any, q: Any, per_segment: int = 4000) -> float:
     t = np.linspace(0.0, float(n), n * per_segment + 1)
     d = np.linalg.norm(spline(t) - np.asarray(q), axis=1)
     k = int(np.argmin(d))
-    lo, hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
+
+    def f2(x: float) -> float:  # the squared distance: smooth at 0, where Brent converges
+        return math.dist(spline(min(max(float(x), 0.0), float(n))), q) ** 2
+
+    # Brent with a tolerance far below bounded's (that one stops at sqrt(eps)·|t|)
+    step = t[1] - t[0]
     res = minimize_scalar(
-        lambda x: math.dist(spline(float(x)), q),
-        bounds=(lo, hi),
-        method="bounded",
-        options={"xatol": 1e-13},
+        f2,
+        bracket=(t[k] - step, t[k], t[k] + step),
+        method="brent",
+        tol=1e-15,
+        options={"maxiter": 200},
     )
-    return min(float(d[k]), float(res.fun))
+    return min(float(d[k]), math.sqrt(float(res.fun)))
 
 
 @settings(max_examples=40, deadline=None)

@@ -12,6 +12,7 @@ validate what the class receives.
 from __future__ import annotations
 
 import bisect
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,7 @@ from tweenlib.typing import FloatArray
 IntArray = npt.NDArray[np.intp]
 
 __all__ = [
+    "DeBoor",
     "basis_batch",
     "basis_scalar",
     "bezier_controls",
@@ -89,34 +91,15 @@ def check_domain_scalar(knots: list[float], p: int, n: int, x: float) -> float:
 def de_boor_scalar(
     knots: list[float], ctrl: list[list[float]], p: int, last: int, x: float
 ) -> tuple[float, ...]:
-    """``C(x)`` by de Boor's recursion, pure Python (no numpy call).
+    """``C(x)`` by de Boor's recursion (:class:`DeBoor`, built for this one call).
 
-    ``d_i ← (1 − α) d_{i−1} + α d_i`` with ``α = (x − t_{j−p+i}) / (t_{j+i+1−r} − t_{j−p+i})``
+    ``d_i ← d_{i−1} + α (d_i − d_{i−1})`` with ``α = (x − t_{j−p+i}) / (t_{j+i+1−r} − t_{j−p+i})``
     for ``r = 1..p`` and ``i = p..r`` on the ``p + 1`` control points of span ``j``.
 
     >>> de_boor_scalar([0.0, 0.0, 1.0, 1.0], [[0.0], [2.0]], 1, 1, 0.25)
     (0.5,)
     """
-    n = len(ctrl)
-    x = check_domain_scalar(knots, p, n, x)
-    j = _span_scalar(knots, p, last, x)
-    weights = []  # the α of every (r, i), shared by all coordinates
-    for r in range(1, p + 1):
-        for i in range(p, r - 1, -1):
-            lo = knots[j - p + i]
-            weights.append((x - lo) / (knots[j + i + 1 - r] - lo))
-    rows = ctrl[j - p : j + 1]
-    out = []
-    for k in range(len(rows[0])):  # one coordinate at a time: floats in place, no lists made
-        d = [row[k] for row in rows]
-        w = 0
-        for r in range(1, p + 1):
-            for i in range(p, r - 1, -1):
-                a = weights[w]
-                w += 1
-                d[i] = (1.0 - a) * d[i - 1] + a * d[i]
-        out.append(d[p])
-    return tuple(out)
+    return DeBoor(np.asarray(knots, dtype=np.float64), np.asarray(ctrl), p, last).scalar(x)
 
 
 def check_domain_batch(knots: FloatArray, p: int, n: int, x: FloatArray) -> FloatArray:
@@ -137,22 +120,144 @@ def _span_batch(knots: FloatArray, p: int, last: int, x: FloatArray) -> IntArray
 def de_boor_batch(
     knots: FloatArray, ctrl: FloatArray, p: int, last: int, x: FloatArray
 ) -> FloatArray:
-    """``C(x)`` for an array ``x`` of shape ``(m,)``: ``(m, dim)``, the same recursion on arrays.
+    """``C(x)`` for an array ``x`` of shape ``(m,)``: ``(m, dim)`` (:class:`DeBoor`).
 
     >>> de_boor_batch(np.array([0.0, 0, 1, 1]), np.array([[0.0], [2.0]]), 1, 1,
     ...               np.array([0.25, 1.0])).tolist()
     [[0.5], [2.0]]
     """
-    n = len(ctrl)
-    x = check_domain_batch(knots, p, n, x)
-    j = _span_batch(knots, p, last, x)
-    d = [ctrl[j - p + i].T.copy() for i in range(p + 1)]  # (dim, m) each: contiguous rows
-    for r in range(1, p + 1):  # loops over the degree, not over the m parameters
-        for i in range(p, r - 1, -1):
-            lo = knots[j - p + i]
-            a = (x - lo) / (knots[j + i + 1 - r] - lo)
-            d[i] = (1.0 - a) * d[i - 1] + a * d[i]
-    return np.ascontiguousarray(d[p].T)
+    return DeBoor(knots, ctrl, p, last).batch(x)
+
+
+class DeBoor:
+    """De Boor's recursion on one knot vector and control polygon, prepared once.
+
+    Per span ``j`` the weights' knots are fixed: ``α = (x − lo)·inv`` with
+    ``lo = t_{j−p+i}`` and ``inv = 1 / (t_{j+i+1−r} − lo)`` for each step ``(r, i)``, so
+    both paths store ``(lo, inv)`` per span. The scalar path runs one generated function
+    per degree and dimension (the recursion unrolled; a loop costs several times more)
+    on the span's flat tuples; the batch path runs the same steps on blocks of
+    ``BLOCK`` parameters with reused buffers. Both are the recursion of
+    :func:`de_boor_scalar`, in the same order.
+    """
+
+    __slots__ = (
+        "_ctrl",
+        "_fn",
+        "_inv",
+        "_knots",
+        "_kv",
+        "_last",
+        "_lo",
+        "_n",
+        "_p",
+        "_rows",
+        "_spans",
+    )
+
+    def __init__(self, knots: FloatArray, ctrl: FloatArray, p: int, last: int) -> None:
+        self._kv, self._knots, self._p, self._last = knots, knots.tolist(), p, last
+        self._ctrl = np.ascontiguousarray(ctrl, dtype=np.float64)
+        steps = [(r, i) for r in range(1, p + 1) for i in range(p, r - 1, -1)]
+        j = np.arange(len(knots))[:, None]
+        lo_idx = np.clip(j - p + np.array([i for _, i in steps])[None, :], 0, len(knots) - 1)
+        hi_idx = np.clip(j + np.array([i + 1 - r for r, i in steps])[None, :], 0, len(knots) - 1)
+        lo, hi = knots[lo_idx], knots[hi_idx]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv = np.where(hi > lo, 1.0 / (hi - lo), 0.0)  # spans outside [p, last] unused
+        self._lo, self._inv = np.ascontiguousarray(lo), np.ascontiguousarray(inv)
+        n, dim = self._ctrl.shape
+        self._n = n
+        lo_l, inv_l = lo.tolist(), inv.tolist()  # Python floats: no numpy on the scalar path
+        self._spans = [
+            tuple(v for pair in zip(lo_l[k], inv_l[k], strict=True) for v in pair)
+            for k in range(len(knots))
+        ]
+        self._rows = [
+            tuple(self._ctrl[k - p : k + 1].ravel().tolist()) if p <= k < n else ()
+            for k in range(len(knots))
+        ]
+        self._fn = _de_boor_fn(p, dim)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickled by its inputs (the generated function is rebuilt)."""
+        return (DeBoor, (self._kv, self._ctrl, self._p, self._last))
+
+    def scalar(self, x: float) -> tuple[float, ...]:
+        """``C(x)`` (pure Python, no numpy call)."""
+        x = check_domain_scalar(self._knots, self._p, self._n, x)
+        j = _span_scalar(self._knots, self._p, self._last, x)
+        out: tuple[float, ...] = self._fn(x, self._spans[j], self._rows[j])
+        return out
+
+    def batch(self, x: FloatArray) -> FloatArray:
+        """``C(x)`` for a flat array ``x``: ``(m, dim)``."""
+        p, ctrl = self._p, self._ctrl
+        x = check_domain_batch(self._kv, p, len(ctrl), x)
+        m, dim = x.shape[0], ctrl.shape[1]
+        out = np.empty((dim, m))
+        step = max(1, min(BLOCK, m))
+        n_steps = self._lo.shape[1]
+        a = np.empty((n_steps, step))
+        d = np.empty((p + 1, dim, step))
+        tmp = np.empty(step)
+        cols = [np.ascontiguousarray(ctrl[:, k]) for k in range(dim)]
+        for start in range(0, m, step):
+            stop = min(start + step, m)
+            k = stop - start
+            xb = x[start:stop]
+            j = np.searchsorted(self._kv, xb, side="right") - 1
+            np.clip(j, p, self._last, out=j)
+            for w in range(n_steps):  # α of every step, shared by all coordinates
+                aw = a[w, :k]
+                self._lo[:, w].take(j, out=aw)
+                np.subtract(xb, aw, out=aw)
+                aw *= self._inv[:, w].take(j, out=tmp[:k])
+            for i in range(p + 1):
+                rows = j - (p - i)
+                for c in range(dim):
+                    cols[c].take(rows, out=d[i, c, :k])
+            w = 0
+            for r in range(1, p + 1):
+                for i in range(p, r - 1, -1):  # d_i = d_{i−1} + α (d_i − d_{i−1})
+                    di, dl = d[i, :, :k], d[i - 1, :, :k]
+                    di -= dl
+                    di *= a[w, :k]
+                    di += dl
+                    w += 1
+            out[:, start:stop] = d[p, :, :k]
+        return np.ascontiguousarray(out.T)
+
+
+#: Parameters a block of :meth:`DeBoor.batch`.
+BLOCK = 4096
+
+
+@lru_cache(maxsize=32)
+def _de_boor_fn(p: int, dim: int) -> Any:
+    """The recursion unrolled for degree ``p`` in ``dim`` coordinates:
+    ``(x, (lo, inv, ...), flat control rows) -> point``."""
+    lines = ["def _de_boor(x, t, c):"]
+    w = 0
+    for r in range(1, p + 1):
+        for _ in range(p, r - 1, -1):
+            lines.append(f"    a{w} = (x - t[{2 * w}]) * t[{2 * w + 1}]")
+            w += 1
+    outs = []
+    for k in range(dim):
+        for i in range(p + 1):
+            lines.append(f"    d{i} = c[{i * dim + k}]")
+        w = 0
+        for r in range(1, p + 1):
+            for i in range(p, r - 1, -1):
+                lines.append(f"    d{i} = d{i - 1} + a{w} * (d{i} - d{i - 1})")
+                w += 1
+        lines.append(f"    o{k} = d{p}")
+        outs.append(f"o{k}")
+    lines.append(f"    return ({', '.join(outs)},)")
+    namespace: dict[str, Any] = {}
+    exec("\n".join(lines) + "\n", namespace)  # trusted source: built above from integers
+    return namespace["_de_boor"]
 
 
 def basis_scalar(knots: list[float], n: int, p: int, last: int, x: float) -> tuple[float, ...]:

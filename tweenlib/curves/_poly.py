@@ -37,6 +37,9 @@ __all__ = [
     "power_from_bezier",
 ]
 
+#: Parameters a block of :meth:`PiecewisePoly.batch_at` (its buffers stay in L1/L2 cache).
+BLOCK = 8192
+
 #: A generated scalar evaluator: flat coefficient tuple and local u -> point tuple.
 ScalarEval = Callable[[tuple[float, ...], float], tuple[float, ...]]
 
@@ -170,6 +173,47 @@ class PiecewisePoly:
         if order >= len(self.fns):
             return (0.0,) * self.dim
         return self.fns[order](self.flats[order][i], u)
+
+    def batch_at(self, order: int, t: FloatArray, may_end: bool) -> FloatArray:
+        """:meth:`batch` at spline parameters ``t`` (flat float64, already in [0, n_seg]),
+        located block by block: shape ``(m, dim)``, a transposed ``(dim, m)`` block.
+
+        Measured (fresh process, 1e5 points): whole-array locating and Horner make ~4 MB of
+        temporaries a call, each above the allocator's mmap threshold, so every call pays
+        their page faults; blocks of ``BLOCK`` parameters reuse three small buffers that
+        stay in cache, and only the result is large. ``may_end`` is False when no ``t`` is
+        ``n_seg`` (the exact-end-point snap is then skipped).
+        """
+        m = t.shape[0]
+        if order >= len(self.coefs):
+            return np.zeros((m, self.dim))
+        block = np.empty((self.dim, m))
+        step = max(1, min(BLOCK, m))
+        idx = np.empty(step, dtype=np.intp)
+        u = np.empty(step)
+        tmp = np.empty(step)
+        last = self.n_seg - 1
+        cols = self.cols[order]
+        for start in range(0, m, step):
+            stop = min(start + step, m)
+            k = stop - start
+            tb, ib, ub, tm = t[start:stop], idx[:k], u[:k], tmp[:k]
+            np.copyto(ib, tb, casting="unsafe")  # truncation: the floor for t >= 0
+            if may_end:
+                np.minimum(ib, last, out=ib)
+            np.subtract(tb, ib, out=ub)
+            for d, cd in enumerate(cols):  # the Horner steps of :meth:`batch`, in place
+                acc = block[d, start:stop]
+                cd[-1].take(ib, out=acc, mode="wrap")
+                for ck in cd[-2::-1]:
+                    acc *= ub
+                    acc += ck.take(ib, out=tm, mode="wrap")
+        out: FloatArray = block.T
+        if order == 0 and may_end:
+            hit = t >= self.n_seg
+            if hit.any():
+                out[hit] = self.ends[last]
+        return out
 
     def batch(self, order: int, idx: Any, u: FloatArray, ends: bool = True) -> FloatArray:
         """The ``order``-th derivative at arrays ``idx`` (segment) and ``u``, shape (m, dim).

@@ -129,20 +129,26 @@ class _Piecewise:
     def _locate_batch_ends(self, t: Any) -> tuple[Any, FloatArray, bool]:
         """``(idx, u, may_end)``; ``may_end`` is False when no u can be 1.0 (the end snap
         of the value path can then be skipped: one pass fewer over the data)."""
+        t, may_end = self._params_batch(t)
+        n = self._n
+        idx = t.astype(np.intp)
+        if may_end:
+            np.minimum(idx, n - 1, out=idx)
+        return idx, t - idx, may_end
+
+    def _params_batch(self, t: Any) -> tuple[FloatArray, bool]:
+        """Checked, wrapped or clipped flat parameters in [0, n], and whether any is n."""
         if t.dtype.kind not in "fiu":  # bool, complex, strings, objects
             raise TypeError(f"{self._param} must be a real-number array, got dtype {t.dtype}")
         t = np.asarray(t, dtype=np.float64).ravel()
         n = self._n
         if t.size == 0:
-            return np.zeros(0, dtype=np.intp), t, False
+            return t, False
         lo, hi = float(t.min()), float(t.max())  # NaN propagates: one check covers it
         if not (lo >= 0.0 and (hi < n if self._closed else hi <= n)):  # closed: n wraps to 0
             t = self._wrap_or_clip(t)
             hi = float(t.max())
-        idx = t.astype(np.intp)
-        if hi >= n:
-            np.minimum(idx, n - 1, out=idx)
-        return idx, t - idx, hi >= n
+        return t, hi >= n
 
     def _wrap_or_clip(self, t: FloatArray) -> FloatArray:
         """The slow part of _locate_batch: non-finite values, wrapping, dust, errors."""
@@ -163,8 +169,8 @@ class _Piecewise:
         return res
 
     def _batch(self, order: int, t: Any) -> FloatArray:
-        idx, u, may_end = self._locate_batch_ends(t)
-        return self._shape(t, self._poly.batch(order, idx, u, ends=may_end))
+        flat, may_end = self._params_batch(t)
+        return self._shape(t, self._poly.batch_at(order, flat, may_end))
 
     # -- evaluation ------------------------------------------------------------------------
     def evaluate(self, t: Any) -> Any:

@@ -28,6 +28,7 @@ import numpy as np
 
 from tweenlib._validate import _short, finite_array, real
 from tweenlib.curves._deboor import (
+    DeBoor,
     IntArray,
     basis_batch,
     basis_scalar,
@@ -37,8 +38,6 @@ from tweenlib.curves._deboor import (
     check_domain_scalar,
     check_knots,
     clamped_knots,
-    de_boor_batch,
-    de_boor_scalar,
     insert_knot,
     nonempty_spans,
     periodic_knots,
@@ -93,6 +92,7 @@ class BSpline(BezierSpline):
     __slots__ = (
         "_cp",
         "_cp_list",
+        "_db",
         "_kv",
         "_kv_list",
         "_last",
@@ -137,6 +137,7 @@ class BSpline(BezierSpline):
         self._cp, self._kv, self._spans = read_only(P), read_only(kv), spans
         self._cp_list, self._kv_list, self._span_list = P.tolist(), kv.tolist(), spans.tolist()
         self._p, self._user, self._last = p, user, int(spans[-1])
+        self._db = DeBoor(self._kv, self._cp, p, self._last)
 
     @classmethod
     def from_segments(cls, ctrl: Any, *, closed: bool = False) -> BezierSpline:
@@ -188,10 +189,9 @@ class BSpline(BezierSpline):
         """
         if isinstance(x, np.ndarray):
             xs = self._wrap(finite_array("x", x).ravel())
-            out = de_boor_batch(self._kv, self._cp, self._p, self._last, xs)
+            out = self._db.batch(xs)
             return out.reshape(*np.shape(x), out.shape[1])
-        xf = self._wrap(real("x", x))
-        return de_boor_scalar(self._kv_list, self._cp_list, self._p, self._last, xf)
+        return self._db.scalar(self._wrap(real("x", x)))
 
     def basis(self, x: Any) -> Any:
         """The weights ``N_{i,p}(x)`` of every control point: ``(n,)`` tuple or ``(m, n)``.
