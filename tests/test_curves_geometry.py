@@ -172,13 +172,16 @@ def _brute_force(spline: Any, q: Any, per_segment: int = 4000) -> float:
 
     # Brent with a tolerance far below bounded's (that one stops at sqrt(eps)·|t|)
     step = t[1] - t[0]
-    res = minimize_scalar(
-        f2,
-        bracket=(t[k] - step, t[k], t[k] + step),
-        method="brent",
-        tol=1e-15,
-        options={"maxiter": 200},
-    )
+    try:
+        res = minimize_scalar(
+            f2,
+            bracket=(t[k] - step, t[k], t[k] + step),
+            method="brent",
+            tol=1e-15,
+            options={"maxiter": 200},
+        )
+    except ValueError:  # no bracket (a flat stretch): the samples are the oracle there
+        return float(d[k])
     return min(float(d[k]), math.sqrt(float(res.fun)))
 
 
@@ -206,7 +209,8 @@ def test_closest_matches_a_dense_brute_force_search(
     for q, tb, db in zip(qs, ts, ds, strict=True):
         t, d = s.closest(q)
         assert d == pytest.approx(math.dist(s(t), q), rel=1e-12, abs=1e-12 * scale)
-        assert abs(d - _brute_force(s, q)) <= 1e-9 * scale
+        # never farther than the brute force (an upper bound; ours is a curve point too)
+        assert d <= _brute_force(s, q) + 1e-9 * scale
         assert abs(db - d) <= 1e-12 * scale
         # the same point (a segment that stays at one point has no preferred t on it)
         assert math.dist(s(float(tb)), s(t)) <= 1e-9 * scale
