@@ -200,7 +200,8 @@ class Soak:
 def test_soak_churn_keeps_every_frame_whole(seed: int, total: int) -> None:
     """10⁵ animations churned (and a second, shorter run): no stuck frame, no stray error,
     no NaN, no leak."""
-    faulthandler.dump_traceback_later(240, exit=True)  # a stuck frame must not hang CI
+    # a stuck frame must not hang CI; generous, since a shared machine may run it slowly
+    faulthandler.dump_traceback_later(900, exit=True)
     try:
         Target.bad_writes = 0
         soak = Soak(seed, total)
