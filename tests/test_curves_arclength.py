@@ -433,8 +433,12 @@ def test_fresh_cubic_length_matches_quad(pts: list[Any], squeeze: float) -> None
         for k in range(2)
     ]
     speed2 = vel[0] ** 2 + vel[1] ** 2
-    kinks = [r.real for r in speed2.roots() if abs(r.imag) < 0.05 and 0.0 < r.real < 1.0]
-    ref = quad_length(c, kinks)
+    near = [r.real for r in speed2.roots() if abs(r.imag) < 0.05]
+    near += [r.real for v in vel for r in v.roots() if abs(r.imag) < 1e-9]  # one axis still
+    # breakpoints graded toward each place the speed nearly vanishes: quad's own adaptivity
+    # misses 1e-12 at a fold where the other axis barely moves
+    kinks = [x + dx for x in near for dx in (0.0, -1e-7, 1e-7, -1e-5, 1e-5, -1e-3, 1e-3)]
+    ref = quad_length(c, [k for k in kinks if 0.0 < k < 1.0])
     got = c.length
     assert abs(got - ref) <= 1e-12 * ref + 1e-300
     assert c._arc is None

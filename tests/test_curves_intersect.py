@@ -7,7 +7,10 @@ import math
 from fractions import Fraction
 from typing import Any
 
-import bezier
+try:  # dhermes bezier, the live oracle, has no wheels for every Python (none for 3.13)
+    import bezier
+except ImportError:  # pragma: no cover - depends on the interpreter
+    bezier = None
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -23,6 +26,8 @@ from tweenlib.curves import (
     bezier_curve,
 )
 from tweenlib.curves._poly import bezier_from_power
+
+needs_bezier = pytest.mark.skipif(bezier is None, reason="dhermes bezier is not installed")
 
 small = st.floats(min_value=-10.0, max_value=10.0, allow_nan=False, allow_subnormal=False)
 cubic_pts = st.lists(st.tuples(small, small), min_size=4, max_size=4)
@@ -200,6 +205,7 @@ def spread(pts: Any) -> bool:
     return size > 1e-3 and bool(apart.min() > 1e-2 * size) and lean > 1e-2 * size
 
 
+@needs_bezier
 @settings(max_examples=40, deadline=None)
 @given(cubic_pts, cubic_pts)
 def test_random_cubics_agree_with_dhermes_bezier(p: Any, q: Any) -> None:
@@ -270,6 +276,7 @@ def test_swapping_the_curves_swaps_the_parameters() -> None:
     assert sorted((t, s) for s, t in b.intersections(a)) == sorted(a.intersections(b))
 
 
+@needs_bezier
 def test_spline_spline_intersections_in_spline_t() -> None:
     """Two splines: spline_t on both, every hit a meeting point, matching segment by segment."""
     a = CatmullRom([(0, 0), (2, 3), (4, -1), (6, 2), (8, 0)])

@@ -131,7 +131,10 @@ def test_move_toward_of_points_is_finite_and_arrives_when_within_reach(x: Any, g
     assert finite(y)
     rows = move_toward(np.array([x]), np.array([g]), m)
     assert finite(rows)
-    if math.dist(np.array(x) / 2, np.array(g) / 2) * 2 <= m / 2:  # within reach, surely
+    gap = math.dist(x, g)
+    if not math.isfinite(gap):  # (halved, the gap between huge points does not overflow;
+        gap = math.dist(np.array(x) / 2, np.array(g) / 2) * 2  # a subnormal one would vanish)
+    if gap <= m / 2:  # within reach, surely
         assert y == g
 
 
