@@ -105,7 +105,10 @@ def test_scalar_and_batch_paths_agree(data: Any, t: float) -> None:
     L = c.length
     np.testing.assert_allclose(c.distance_at(arr)[0], c.distance_at(t), rtol=1e-12, atol=1e-12 * L)
     s = t * L
-    np.testing.assert_allclose(c.t_at_distance(np.array([s]))[0], c.t_at_distance(s), atol=1e-9)
+    if 1e-9 * scale(P, w) < L:  # (on a curve that is a point, every t is at every distance)
+        np.testing.assert_allclose(
+            c.t_at_distance(np.array([s]))[0], c.t_at_distance(s), atol=1e-9
+        )
     np.testing.assert_allclose(
         c.point_at_distance(np.array([s]))[0], c.point_at_distance(s), atol=1e-9 * max(L, 1.0)
     )
