@@ -53,3 +53,18 @@ def remove_numpy(
     """Replace ``np`` in each of ``modules`` by a :class:`NoNumpy` (undone after the test)."""
     for name in modules:
         monkeypatch.setattr(importlib.import_module(name), "np", NoNumpy(types))
+
+
+def bounce_out(t: float) -> float:
+    """Penner's bounce-out, written from his formula (the oracle DOTween's and Godot's
+    bounce tests share: both ship this very curve)."""
+    if t < 1 / 2.75:
+        return 7.5625 * t * t
+    if t < 2 / 2.75:
+        t -= 1.5 / 2.75
+        return 7.5625 * t * t + 0.75
+    if t < 2.5 / 2.75:
+        t -= 2.25 / 2.75
+        return 7.5625 * t * t + 0.9375
+    t -= 2.625 / 2.75
+    return 7.5625 * t * t + 0.984375

@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+from tests.helpers import bounce_out
 from tweenlib import easing
 from tweenlib.easing import dotween, get
 from tweenlib.easing.dotween import dotween_names
@@ -51,19 +52,6 @@ def back_in_out(t: float, s: float) -> float:
         return 0.5 * (t * t * ((s + 1) * t - s))
     t -= 2
     return 0.5 * (t * t * ((s + 1) * t + s) + 2)
-
-
-def bounce_out(t: float) -> float:
-    if t < 1 / 2.75:
-        return 7.5625 * t * t
-    if t < 2 / 2.75:
-        t -= 1.5 / 2.75
-        return 7.5625 * t * t + 0.75
-    if t < 2.5 / 2.75:
-        t -= 2.25 / 2.75
-        return 7.5625 * t * t + 0.9375
-    t -= 2.625 / 2.75
-    return 7.5625 * t * t + 0.984375
 
 
 def in_out_power(n: int) -> Curve:

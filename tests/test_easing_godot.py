@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+from tests.helpers import bounce_out
 from tweenlib import easing
 from tweenlib.easing import get, godot
 from tweenlib.easing.godot import EASES, TRANSITIONS, godot_names
@@ -21,19 +22,6 @@ F32_P = 0.30000001192092896  # Godot's 0.3f
 
 def halves_of(first: Curve, second: Curve) -> Curve:
     return lambda t: first(2 * t) / 2 if t < 0.5 else 0.5 + second(2 * t - 1) / 2
-
-
-def bounce_out(t: float) -> float:
-    if t < 1 / 2.75:
-        return 7.5625 * t * t
-    if t < 2 / 2.75:
-        t -= 1.5 / 2.75
-        return 7.5625 * t * t + 0.75
-    if t < 2.5 / 2.75:
-        t -= 2.25 / 2.75
-        return 7.5625 * t * t + 0.9375
-    t -= 2.625 / 2.75
-    return 7.5625 * t * t + 0.984375
 
 
 def elastic_in(t: float, p: float = F32_P) -> float:
