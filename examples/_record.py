@@ -68,7 +68,10 @@ def record(
     path.parent.mkdir(parents=True, exist_ok=True)
     duration = max(20, round(dt * 1000))
     if kind == "gif":
-        paletted = [im.quantize(palette=palette_of(images), dither=0) for im in images]
+        from PIL.Image import Dither
+
+        palette = palette_of(images)
+        paletted = [im.quantize(palette=palette, dither=Dither.NONE) for im in images]
         paletted[0].save(
             path, save_all=True, append_images=paletted[1:], duration=duration, loop=0
         )

@@ -16,7 +16,7 @@ Run: ``python -m examples.bezier``.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from itertools import pairwise
 
 import numpy as np
@@ -30,6 +30,8 @@ from tweenlib.curves import Bezier, CubicBezier, LinearBezier, QuadraticBezier
 from tweenlib.pygame_glue import draw_curve
 
 Point = tuple[float, float]
+#: A Bezier class of fixed degree: it takes its control points as separate arguments.
+BezierKind = Callable[..., Bezier]
 HULL = (80, 86, 104)
 CURVE_DIM = (60, 90, 130)
 TRACE = (110, 190, 255)
@@ -56,9 +58,9 @@ class BezierScene(Scene):
         self.linear = DragPoints([(50.0, 470.0), (260.0, 190.0)])
         self.quad = DragPoints([(340.0, 480.0), (450.0, 150.0), (610.0, 460.0)])
         self.cubic = DragPoints([(670.0, 480.0), (680.0, 170.0), (900.0, 160.0), (920.0, 470.0)])
-        h = QuadraticBezier(*self.quad.as_tuples())(0.5)
-        self.halfway = DragPoints([h])
-        self.curves: dict[tuple[type[Bezier], tuple[Point, ...]], Bezier] = {}
+        hx, hy = QuadraticBezier(*self.quad.as_tuples())(0.5)
+        self.halfway = DragPoints([(hx, hy)])
+        self.curves: dict[tuple[BezierKind, tuple[Point, ...]], Bezier] = {}
 
     def event(self, ev: pygame.event.Event) -> None:
         """The knob first, then H, then the control points."""
@@ -88,7 +90,7 @@ class BezierScene(Scene):
         super().draw(surface)
         t = self.knob.value
         self.knob.draw(surface, self.small)
-        panels: tuple[tuple[type[Bezier], DragPoints], ...] = (
+        panels: tuple[tuple[BezierKind, DragPoints], ...] = (
             (LinearBezier, self.linear),
             (QuadraticBezier, self.quad),
             (CubicBezier, self.cubic),
@@ -97,7 +99,7 @@ class BezierScene(Scene):
             self.construct(surface, self.curve(kind, pts), pts, t)
         self.draw_halfway(surface)
 
-    def curve(self, kind: type[Bezier], pts: DragPoints) -> Bezier:
+    def curve(self, kind: BezierKind, pts: DragPoints) -> Bezier:
         """The curve through ``pts``, rebuilt only after a drag (its arc table is reused)."""
         key = (kind, tuple(pts.as_tuples()))
         if key not in self.curves:
