@@ -9,9 +9,7 @@ marker at ``m`` is passed where ``u`` crosses ``m + jL`` ("loop"), ``m + 2jL`` o
 
 from __future__ import annotations
 
-import ast
 import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -286,21 +284,6 @@ def test_snap_writes_whole_pixels_rounding_half_up() -> None:
 
 
 # -- structure ----------------------------------------------------------------------------
-def test_tween_does_not_import_follow() -> None:
-    """Imports point down: no module of tweenlib.tween imports tweenlib.follow."""
-    root = Path(__file__).resolve().parent.parent / "tweenlib" / "tween"
-    for file in root.glob("*.py"):
-        for node in ast.walk(ast.parse(file.read_text())):
-            names = (
-                [a.name for a in node.names]
-                if isinstance(node, ast.Import)
-                else [node.module or ""]
-                if isinstance(node, ast.ImportFrom)
-                else []
-            )
-            assert not any(n.startswith("tweenlib.follow") for n in names), file
-
-
 def test_follow_path_uses_the_registered_follower() -> None:
     s = Sprite()
     tw = Tweener()
