@@ -10,7 +10,7 @@ from tweenlib.tween import Call, Timeline, Tween, Tweener
 
 
 def _starts(tl: Timeline) -> list[float]:
-    return list(tl._offsets)
+    return [start for start, _ in tl]
 
 
 def test_positions() -> None:
@@ -109,7 +109,7 @@ def test_bad_positions(at: Any, error: type, match: str) -> None:
     child = Tween(0, 1, 1.0)
     with pytest.raises(error, match=match):
         tl.add(child, at=at)
-    assert len(tl.steps) == 1 and child._parent is None
+    assert len(tl.steps) == 1 and child.parent is None
 
 
 def test_bad_labels_and_children() -> None:

@@ -219,7 +219,7 @@ def test_bad_position_strings_show_the_grammar_or_the_closest_labels(at: str, ma
     child = T(1.0)
     with pytest.raises(ValueError, match=match):
         tl.add(child, at=at)
-    assert len(tl.steps) == 1 and child._parent is None
+    assert len(tl.steps) == 1 and child.parent is None
 
 
 def test_a_label_has_no_child_to_take_a_percentage_of() -> None:

@@ -281,3 +281,20 @@ def test_a_step_whose_offset_rounds_still_completes(frames: int) -> None:
         seq.update(0.6 / frames)
     assert log == ["first", "last", "seq"]
     assert last.value == 0.0 and seq.done
+
+
+def test_parent_and_driver_name_who_runs_an_animation() -> None:
+    """``parent``: the composite a step was added to; ``driver``: the Tweener running a
+    root. A nested step has no driver of its own (its root's runs it)."""
+    inner, last = Tween(0.0, 1.0, 1.0), Tween(0.0, 1.0, 1.0)
+    par = Parallel(inner)
+    seq = Sequence(par, last)
+    assert (inner.parent, par.parent, last.parent, seq.parent) == (par, seq, seq, None)
+    tweener = Tweener()
+    assert seq.driver is None
+    tweener.add(seq)
+    assert seq.driver is tweener and inner.driver is None and par.driver is None
+    with pytest.raises(ValueError, match="is nested in Parallel; add that"):
+        tweener.add(inner)
+    with pytest.raises(AttributeError):
+        inner.parent = None  # type: ignore[misc]  # read-only: composites set it

@@ -137,6 +137,20 @@ class Controls(Loops):
         return self._killed
 
     @property
+    def parent(self) -> Animation | None:
+        """The composite this animation was added to (a ``Sequence``, ``Parallel``,
+        ``Timeline`` or group), None for a root animation: only a root is updated, seeked
+        or reversed on its own."""
+        return self._parent
+
+    @property
+    def driver(self) -> object | None:
+        """The ``Tweener`` that runs this root animation, None when none does (a
+        stand-alone animation, or one nested in a composite: its root's driver runs it)."""
+        driver: object | None = self._driver  # (object: the Tweener's module sits above this)
+        return driver
+
+    @property
     def paused(self) -> bool:
         """True while paused."""
         return self._paused

@@ -48,8 +48,8 @@ def adopt_check(
     for i, step in enumerate(steps):
         if not isinstance(step, Animation):
             raise TypeError(f"{owner} step {i} must be an Animation, got {step!r}")
-        if step._parent is not None or step._driver is not None:
-            where = "another animation" if step._parent is not None else "a Tweener"
+        if step.parent is not None or step.driver is not None:
+            where = "another animation" if step.parent is not None else "a Tweener"
             raise ValueError(
                 f"{owner} step {i} ({type(step).__name__}) already belongs to {where}"
             )

@@ -516,9 +516,9 @@ class Tweener(TweenMaking):
                 "anim must be an Animation or a batch (TweenBatch, FollowerBatch) or a "
                 f"Tweener, got {anim!r}"
             )
-        if anim._parent is not None:
-            raise ValueError(f"{anim!r} is nested in {type(anim._parent).__name__}; add that")
-        if anim._driver is not None and anim._driver is not self:
+        if anim.parent is not None:
+            raise ValueError(f"{anim!r} is nested in {type(anim.parent).__name__}; add that")
+        if anim.driver is not None and anim.driver is not self:
             raise ValueError(f"{anim!r} already belongs to another Tweener")
         if anim._killed:
             raise ValueError(f"{anim!r} has been killed")
@@ -768,8 +768,8 @@ class _Frame:
 
 def _root_of(node: Any) -> Any:
     """The animation ``node`` is nested in at the top (``node`` itself if not nested)."""
-    while getattr(node, "_parent", None) is not None:
-        node = node._parent
+    while isinstance(node, Animation) and node.parent is not None:
+        node = node.parent
     return node
 
 
