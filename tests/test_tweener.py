@@ -294,14 +294,14 @@ def test_callbacks_may_add_kill_and_restart() -> None:
     tw.update(0.5)
     assert c.x == 0.5
     count = []
-    t = tw.to(a, {"y": 1.0}, 0.25)
+    made: list[Any] = []
 
     def again() -> None:
         count.append(1)
         if len(count) < 3:
-            t.restart()
+            made[0].restart()
 
-    t._on_complete = again
+    made.append(tw.to(a, {"y": 1.0}, 0.25, on_complete=again))
     run(tw, 2.0)
     assert len(count) == 3
 
