@@ -48,51 +48,31 @@ float (a ``dt`` past it raises), and ``tol`` of a table has a floor float64 can 
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any, cast
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib._validate import positive
 from tweenlib.batch import _inputs as check
-from tweenlib.batch._arc_lookup import INVERSIONS, ArcLookup
-from tweenlib.batch._driven import DrivenBatch
+from tweenlib.batch._follower_checks import ONCE, check_rows, check_single, path_index
+from tweenlib.batch._follower_motion import PINGPONG, FollowerMotion, legs_of
 from tweenlib.batch._inputs import COLUMNS
-from tweenlib.batch._marker_passes import NO_PASSES, MarkerPasses, marker_passes
-from tweenlib.follow.core import ZERO_SPEED, check_path, headings, unit_tangents
-from tweenlib.follow.markers import Marker, MarkerSet, check_markers
-from tweenlib.follow.phase import (
-    FAR_LEGS,
-    MODES,
-    Clock,
-    legs_passed_rows,
-    phase_at_fraction_rows,
-    remaining_rows,
-    split_legs,
-)
-from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, check_dt
-from tweenlib.typing import CurveLike, FloatArray
+from tweenlib.batch._marker_passes import MarkerPasses
+from tweenlib.follow.core import headings
+from tweenlib.follow.phase import phase_at_fraction_rows, remaining_rows
+from tweenlib.typing import FloatArray
 
 __all__ = ["COLUMNS", "FollowerBatch"]
 
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
-Rows = slice | npt.NDArray[np.intp]
 
-
-_ONCE, _LOOP, _PINGPONG = (MODES.index(m) for m in ("once", "loop", "pingpong"))
-_LEGS_OF_MODE = np.array([{"once": 0.0, "loop": 1.0, "pingpong": 2.0}[m] for m in MODES])
-_FLOATS = (
-    *("speed", "sign", "leg", "phi0", "t0", "end_t", "length", "lat", "aoff"),  # the inputs
-    *("phi", "dist", "t", "head", "tx", "ty", "ang"),  # the state: phase, distance, ...
-)
-_EMPTY = np.zeros(0, dtype=np.int64)
 #: The columns that need the rows added since the last update placed before they are read.
 _PLACED = frozenset({"pos", "ang", "dist", "t", "head"})
 
 
-class FollowerBatch(DrivenBatch):
+class FollowerBatch(FollowerMotion):
     """N followers on one path (or a few), advanced together as arrays.
 
     ``paths``: one path or a sequence of paths (any :class:`~tweenlib.follow.FollowPath`
@@ -116,92 +96,8 @@ class FollowerBatch(DrivenBatch):
     ([3.0, 8.0, 6.0], [1], [2])
     """
 
-    def __init__(
-        self,
-        paths: CurveLike | Sequence[CurveLike],
-        *,
-        inversion: str = "exact",
-        tol: float = 1e-9,
-        capacity: int = 64,
-        markers: Mapping[str, Marker] | None = None,
-    ) -> None:
-        # One path is told from a sequence of paths by its length (as CurveLike has).
-        plist: list[CurveLike] = (
-            [cast("CurveLike", paths)] if hasattr(paths, "length") else list(paths)
-        )
-        if not plist:
-            raise ValueError(f"paths must hold at least one path, got {paths!r}")
-        infos = [_check_one(i, p, len(plist)) for i, p in enumerate(plist)]
-        self._inversion = check.choice_of("inversion", inversion, INVERSIONS)
-        tol = positive("tol", tol)
-        dims = [
-            len(np.asarray(p.evaluate(np.zeros(1)), dtype=np.float64).reshape(-1)) for p in plist
-        ]
-        if len(set(dims)) > 1:
-            raise ValueError(f"paths must all have one dimension, got dims {dims}")
-        self._paths = tuple(plist)
-        self._lookups = tuple(_lookup(i, p, self._inversion, tol, len(plist))
-                              for i, p in enumerate(plist))  # fmt: skip
-        self._lengths = np.array([info[0] for info in infos])
-        self._closed = tuple(info[2] for info in infos)
-        self._dim = dims[0]
-        self._init_markers(markers, infos)
-        self._ends: list[tuple[FloatArray, FloatArray]] = []
-        if self._dim == 2:
-            for path, lookup, (length, _n, closed) in zip(
-                plist, self._lookups, infos, strict=True
-            ):
-                d = np.array([0.0, length])
-                self._ends.append(unit_tangents(path, lookup(d), d, length, closed))
-        self._n = 0
-        self._pending = 0  # rows from here on were added since the last placing
-        self._staged: list[tuple[float, float, float, float, int, int]] = []  # by add()
-        self._next_id = 0
-        self._clock = Clock()  # τ, Neumaier-compensated (follow.phase)
-        self._finished: IntArray = _EMPTY
-        self._looped: IntArray = _EMPTY
-        self._loop_counts: IntArray = _EMPTY
-        self._passes = NO_PASSES
-        self._since = 0.0  # the clock at the start of the last update
-        self._tan_ok = self._ang_ok = True  # (no rows yet)
-        self._near = True  # the phases kept are not reduced to a period (see _place)
-        self._alloc(check.capacity_of(capacity))
-
-    def _init_markers(
-        self, markers: Mapping[str, Marker] | None, infos: list[tuple[float, int, bool]]
-    ) -> None:
-        """Each marker's distance fraction on each path: ``(paths, markers)``."""
-        given = check_markers(markers)
-        sets = []
-        for i, (length, _n, closed) in enumerate(infos):
-            try:
-                sets.append(MarkerSet(given, length, closed))
-            except ValueError as exc:
-                raise ValueError(f"paths[{i}]: {exc}" if len(infos) > 1 else str(exc)) from None
-        self._marker_names = np.array(list(given), dtype=str)
-        self._marker_fractions = np.array(
-            [ms.fractions(info[0]) for ms, info in zip(sets, infos, strict=True)]
-        ).reshape(len(infos), len(given))
-        self._closed_paths = np.array([info[2] for info in infos])
-
-    # -- storage ----------------------------------------------------------------------------
-    def _alloc(self, cap: int) -> None:
-        """(Re)allocate every column for ``cap`` rows, keeping the first ``n``."""
-        n = self._n
-        old = getattr(self, "_cols", None)
-        cols: dict[str, Any] = {name: np.zeros(cap) for name in _FLOATS}
-        cols["id"] = np.zeros(cap, dtype=np.int64)
-        cols["path"] = np.zeros(cap, dtype=np.intp)
-        cols["mode"] = np.zeros(cap, dtype=np.int8)
-        cols["done"] = np.zeros(cap, dtype=bool)
-        cols["pos"] = np.zeros((cap, self._dim))
-        if old is not None:
-            for name, arr in cols.items():
-                arr[:n] = old[name][:n]
-        self._cols = cols
-        self._cap = cap
-
     # -- adding and removing ----------------------------------------------------------------
+
     def add(
         self,
         speed: float,
@@ -218,48 +114,8 @@ class FollowerBatch(DrivenBatch):
         together, in order, by the next call that reads or changes the batch.
         """
         self._refuse_if_killed("add")
-        row = self._check_single(speed, start, mode, lateral_offset, angle_offset, path)
-        self._staged.append(row)
-        return self._next_id + len(self._staged) - 1
-
-    def _check_single(
-        self, speed: Any, start: Any, mode: Any, lateral: Any, angle: Any, path: Any
-    ) -> tuple[float, float, float, float, int, int]:
-        """One row's checks with add_many's messages (row 0), on floats."""
-        sp, st, lat, ang = (
-            check.number(name, value)
-            for name, value in zip(COLUMNS, (speed, start, lateral, angle), strict=True)
-        )
-        if not (isinstance(mode, str) and mode in MODES):
-            check.mode_codes([mode], 1)  # raises with the message and the nearest name
-        if isinstance(path, bool) or not isinstance(path, (int, np.integer)):
-            raise TypeError(f"column 'path' must be integers (path indices), got {path!r}")
-        p = int(path)
-        if not 0 <= p < len(self._paths):
-            self._path_index([p], 1)  # raises naming the row and the paths
-        code = MODES.index(mode)
-        if sp < 0.0 and code == _ONCE:
-            raise ValueError(f"row 0, column 'speed': must be >= 0 in 'once' mode, got {sp!r}")
-        length = float(self._lengths[p])
-        if not 0.0 <= st <= length:
-            raise ValueError(
-                f"row 0, column 'start': must be in [0, length {length!r} of path {p}], got {st!r}"
-            )
-        if lat != 0.0 and self._dim != 2:
-            raise ValueError(
-                f"row 0, column 'lateral_offset': needs a 2-D path, got dim={self._dim} "
-                f"and {lat!r}"
-            )
-        return sp, st, lat, ang, code, p
-
-    def _apply_staged(self) -> None:
-        """Store the rows staged by :meth:`add` (checked already), in one go."""
-        if not self._staged:
-            return
-        rows, self._staged = self._staged, []
-        sp, st, lat, ang, modes, paths = (np.array(col) for col in zip(*rows, strict=True))
-        num = {"speed": sp, "start": st, "lateral_offset": lat, "angle_offset": ang}
-        self._write(num, modes.astype(np.int8), paths.astype(np.intp), len(rows))
+        given = (speed, start, mode, lateral_offset, angle_offset, path)
+        return self._store.stage(check_single(given, self._lengths, self._dim))
 
     def add_many(
         self,
@@ -289,146 +145,17 @@ class FollowerBatch(DrivenBatch):
         for name, val in num.items():
             check.check_finite(name, val)
         modes = check.mode_codes(mode, m)
-        pidx = self._path_index(path, m)
-        self._check_rows(num, modes, pidx)
-        rows = self._write(num, modes, pidx, m)  # placed on the next read or update (_flush)
-        return np.array(self._cols["id"][rows], dtype=np.int64)
-
-    def _path_index(self, path: Any, m: int) -> npt.NDArray[np.intp]:
-        raw = np.asarray(path)
-        if raw.dtype.kind not in "iu":
-            raise TypeError(f"column 'path' must be integers (path indices), got {path!r}")
-        if raw.ndim > 1:
-            raise ValueError(f"column 'path' must be an index or 1-D, got shape {raw.shape}")
-        wide = np.broadcast_to(raw, (m,))
-        bad = (wide < 0) | (wide >= len(self._paths))  # (before a cast that could wrap)
-        arr = np.where(bad, -1, wide).astype(np.intp)
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise ValueError(
-                f"row {i}, column 'path': no path {int(wide[i])} (the batch has "
-                f"{len(self._paths)}: indices 0 to {len(self._paths) - 1})"
-            )
-        return arr
-
-    def _check_rows(
-        self, num: dict[str, FloatArray], modes: npt.NDArray[np.int8], pidx: npt.NDArray[np.intp]
-    ) -> None:
-        """The checks that need more than one column (all before anything is stored)."""
-        neg = (num["speed"] < 0.0) & (modes == _ONCE)
-        if neg.any():
-            i = int(np.argmax(neg))
-            raise ValueError(
-                f"row {i}, column 'speed': must be >= 0 in 'once' mode, "
-                f"got {float(num['speed'][i])!r}"
-            )
-        length = self._lengths[pidx]
-        st = num["start"]
-        bad = (st < 0.0) | (st > length)
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise ValueError(
-                f"row {i}, column 'start': must be in [0, length {float(length[i])!r} of path "
-                f"{int(pidx[i])}], got {float(st[i])!r}"
-            )
-        side = num["lateral_offset"] != 0.0
-        if side.any() and self._dim != 2:
-            i = int(np.argmax(side))
-            raise ValueError(
-                f"row {i}, column 'lateral_offset': needs a 2-D path, got dim={self._dim} "
-                f"and {float(num['lateral_offset'][i])!r}"
-            )
-
-    def _write(
-        self,
-        num: dict[str, FloatArray],
-        modes: npt.NDArray[np.int8],
-        pidx: npt.NDArray[np.intp],
-        m: int,
-    ) -> slice:
-        """Store ``m`` checked rows at the end (growing by doubling); their slice."""
-        n = self._n
-        if n + m > self._cap:
-            self._alloc(max(2 * self._cap, n + m))
-        rows = slice(n, n + m)
-        c = self._cols
-        c["id"][rows] = np.arange(self._next_id, self._next_id + m)
-        c["path"][rows], c["mode"][rows], c["done"][rows] = pidx, modes, False
-        c["length"][rows] = self._lengths[pidx]
-        c["lat"][rows], c["aoff"][rows] = num["lateral_offset"], num["angle_offset"]
-        c["phi0"][rows] = c["phi"][rows] = num["start"] / c["length"][rows]
-        c["t0"][rows] = self._clock.now
-        c["sign"][rows] = 1.0
-        self._set_timing(rows, num["speed"])
-        self._n, self._next_id = n + m, self._next_id + m
-        return rows
-
-    def _set_timing(self, rows: Rows, speed: FloatArray) -> None:
-        """Speed, sign (0 keeps the heading), leg time and the "once" end time of rows
-        whose ``phi0`` and ``t0`` are set."""
-        c = self._cols
-        c["speed"][rows] = speed
-        c["sign"][rows] = np.where(speed > 0.0, 1.0, np.where(speed < 0.0, -1.0, c["sign"][rows]))
-        with np.errstate(divide="ignore"):
-            leg = np.where(speed != 0.0, c["length"][rows] / np.abs(speed), np.inf)
-        c["leg"][rows] = leg
-        timed = (c["mode"][rows] == _ONCE) & (leg != np.inf)
-        with np.errstate(invalid="ignore"):  # (1 − φ₀)·∞ where not timed: replaced by ∞
-            end = c["t0"][rows] + (1.0 - c["phi0"][rows]) * leg
-        c["end_t"][rows] = np.where(timed, end, np.inf)
+        pidx = path_index(path, m, len(self._paths))
+        check_rows(num, modes, pidx, self._lengths, self._dim)
+        ids = self._store.reserve(m)
+        self._write(num, modes, pidx, ids)  # placed on the next read or update (_flush)
+        return ids
 
     def remove(self, ids: npt.ArrayLike) -> None:
         """Remove the rows with these ids (the others keep their order). An id that is not
         a row raises ``ValueError`` naming it, and nothing is removed."""
         self._apply_staged()
-        slots = self._rows_of(ids, distinct=True)
-        keep = np.ones(self._n, dtype=bool)
-        keep[slots] = False
-        left = int(keep.sum())
-        for arr in self._cols.values():
-            arr[:left] = arr[: self._n][keep]
-        self._pending = int(keep[: self._pending].sum())  # the added rows stay a suffix
-        self._n = left
-
-    def _sync(self) -> None:
-        self._apply_staged()
-
-    def _find(self, ids: IntArray) -> IntArray:
-        """Rows of ``ids``, -1 where not live: the id column is increasing in row order
-        (rows keep their order), so it is its own index, searched by bisection."""
-        have = self._cols["id"][: self._n]
-        slots = np.searchsorted(have, ids)
-        found = slots < self._n
-        found[found] = have[slots[found]] == ids[found]
-        return np.where(found, slots, -1).astype(np.int64)
-
-    # -- time -------------------------------------------------------------------------------
-    def _clear_reports(self) -> None:
-        self._finished = self._looped = self._loop_counts = _EMPTY
-        self._passes = NO_PASSES
-
-    def _advance(self, dt: float) -> None:
-        """``update(dt)``: advance every row by ``dt`` seconds (>= 0); ``dt == 0`` changes
-        nothing.
-
-        Afterwards ``finished`` and ``looped`` hold the ids of rows that reached their end
-        ("once") or passed a lap end or turn ("loop", "pingpong") in this update.
-        """
-        step = check_dt(dt)
-        before = self._clock.now
-        if before + step > check.MAX_TIME:
-            raise ValueError(
-                f"dt = {dt!r} would carry the batch clock past {check.MAX_TIME!r} s, half "
-                f"the largest float (time is {before!r})"
-            )
-        self._apply_staged()  # before the clock moves: staged rows start now
-        self._clear_reports()
-        if step == 0.0:
-            return
-        self._clock.advance(step)  # τ: the exact Σ dt rounded once, whatever the split
-        self._since = before
-        self._place(slice(0, self._n), since=before)
-        self._pending = self._n
+        self._store.remove(self._rows_of(ids, distinct=True))  # (compacted at once)
 
     def set_speed(self, ids: npt.ArrayLike, speed: npt.ArrayLike) -> None:
         """Change the speed of rows from now on (a number or one per id); each phase is
@@ -438,14 +165,14 @@ class FollowerBatch(DrivenBatch):
         sp = check.per_id("speed", speed, slots.size)
         check.check_finite("speed", sp)
         c = self._cols
-        neg = (sp < 0.0) & (c["mode"][slots] == _ONCE)
+        neg = (sp < 0.0) & (c["mode"][slots] == ONCE)
         if neg.any():
             j = int(np.argmax(neg))
             raise ValueError(
                 f"row {int(slots[j])}, column 'speed': must be >= 0 in 'once' mode, "
                 f"got {float(sp[j])!r}"
             )
-        phi, legs = c["phi"][slots], _legs(c["mode"][slots])
+        phi, legs = c["phi"][slots], legs_of(c["mode"][slots])
         # rebased at the current phase, less whole periods (loop, pingpong): phases stay small
         reduced = np.where(legs > 0.0, phi - legs * np.floor(phi / np.maximum(legs, 1.0)), phi)
         c["phi0"][slots] = c["phi"][slots] = reduced
@@ -473,9 +200,9 @@ class FollowerBatch(DrivenBatch):
             )
         self._flush()  # (rows added since the last update get their place first)
         mode = c["mode"][slots]
-        once, legs = mode == _ONCE, _legs(mode)
+        once, legs = mode == ONCE, legs_of(mode)
         frac = np.where(d == length, 1.0, d / length)
-        phi = phase_at_fraction_rows(c["phi"][slots], frac, once, mode == _PINGPONG)
+        phi = phase_at_fraction_rows(c["phi"][slots], frac, once, mode == PINGPONG)
         # rebased less whole periods (loop, pingpong), as set_speed: phases stay small
         phi = np.where(legs > 0.0, phi - legs * np.floor(phi / np.maximum(legs, 1.0)), phi)
         c["phi0"][slots] = c["phi"][slots] = phi
@@ -499,177 +226,10 @@ class FollowerBatch(DrivenBatch):
         length = self._cols["length"][slots]
         self.seek_distance(ids, np.where(p == 1.0, length, p * length))
 
-    # -- placing ----------------------------------------------------------------------------
-    def _place(self, rows: Rows, *, since: float | None = None) -> None:
-        """Phases at the clock, then distances and points of ``rows`` (angles on demand);
-        ``since``: the clock of the last update, when this is one (events are found).
-
-        Loop and pingpong rows repeat every period of 1 or 2 legs, so the time into the
-        current period is ``fmod(τ − t₀, period)``, exact however long the clock has run
-        (no ``(τ − t₀)/T`` of a huge count rounded away), and the phase kept is
-        ``φ₀ + σ·fmod(…)/T``, within a period or two of 0."""
-        c = self._cols
-        now = self._clock.now
-        mode = c["mode"][rows]
-        once = mode == _ONCE
-        legs, leg = _legs(mode), c["leg"][rows]
-        elapsed = now - c["t0"][rows]
-        with np.errstate(over="ignore", invalid="ignore"):
-            legs_in = elapsed / leg
-            near = bool((np.abs(legs_in) < FAR_LEGS).all())
-            if near:  # the common case: no remainder needed (as a PathFollower's rule:
-                span_legs = legs_in  # exact below 2**20 legs)
-            else:  # 2·leg = inf: fmod(x, inf) = x, still exact
-                period = np.where(once, 1.0, legs) * leg
-                span_legs = np.where(once, elapsed, np.fmod(elapsed, period)) / leg
-        phi = c["phi0"][rows] + c["sign"][rows] * span_legs
-        ended = now >= c["end_t"][rows]  # "once" rows past their end time (never at speed 0)
-        phi = np.where(ended, 1.0, np.where(once, np.minimum(phi, 1.0), phi))
-        f, back = split_legs(phi, mode == _PINGPONG)  # back: odd legs of a pingpong
-        f = np.where(once, phi, f)
-        d = f * c["length"][rows]
-        if since is not None:
-            self._events(rows, phi, once, ended, (now - since) / leg, near and self._near)
-        self._near = near
-        c["phi"][rows], c["dist"][rows] = phi, d
-        c["head"][rows] = np.where(back, -c["sign"][rows], c["sign"][rows])
-        if len(self._paths) == 1:
-            tangents = self._place_on(0, rows)
-        else:
-            base = np.arange(rows.start, rows.stop) if isinstance(rows, slice) else rows
-            pidx = c["path"][rows]
-            tangents = True
-            for p in range(len(self._paths)):
-                sel = base[pidx == p]
-                if sel.size:
-                    tangents &= self._place_on(p, sel)
-        self._tan_ok = tangents and (since is not None or self._tan_ok)
-        self._ang_ok = False
-
-    def _place_on(self, p: int, rows: Rows) -> bool:
-        """Parameters and points of ``rows`` (all on path ``p``); True if the tangents were
-        computed too (they are when a row has a lateral offset, which needs them)."""
-        c, path = self._cols, self._paths[p]
-        d = c["dist"][rows]
-        if d.size == 0:
-            return True
-        t = self._lookups[p](d)
-        c["t"][rows] = t
-        pts = np.asarray(path.evaluate(t), dtype=np.float64).reshape(d.size, self._dim)
-        lat = c["lat"][rows]
-        side = self._dim == 2 and bool(lat.any())
-        if side:
-            tx, ty = self._tangents(p, t, d)
-            c["tx"][rows], c["ty"][rows] = tx, ty
-            pts[:, 0] += lat * ty
-            pts[:, 1] -= lat * tx
-        c["pos"][rows] = pts
-        return side
-
-    def _all_tangents(self) -> None:
-        """Tangents of every row from its stored parameter and distance."""
-        c, n = self._cols, self._n
-        for p in range(len(self._paths)):
-            rows: Rows = (
-                slice(0, n) if len(self._paths) == 1 else np.flatnonzero(c["path"][:n] == p)
-            )
-            c["tx"][rows], c["ty"][rows] = self._tangents(p, c["t"][rows], c["dist"][rows])
-        self._tan_ok = True
-
-    def _tangents(self, p: int, t: FloatArray, d: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Forward unit tangents, as :func:`~tweenlib.follow.core.unit_tangents` (v/|v|, the
-        chord where |v| is dust), but a stop at the path's start or end comes from a cache:
-        a row parked there would cost two exact inversions a frame."""
-        path, length, closed = self._paths[p], float(self._lengths[p]), self._closed[p]
-        if d.size == 0:
-            return np.zeros(0), np.zeros(0)
-        v = np.asarray(path.velocity(t), dtype=np.float64).reshape(d.size, -1)
-        vx, vy = v[:, 0], v[:, 1]
-        norm = np.sqrt(vx * vx + vy * vy)  # (np.hypot is 4× slower here; no overflow in play)
-        small = norm <= ZERO_SPEED * length
-        if not small.any():
-            return vx / norm, vy / norm
-        tx, ty = vx / np.where(small, 1.0, norm), vy / np.where(small, 1.0, norm)
-        idx = np.flatnonzero(small)
-        ds = d[idx]
-        (x0, x1), (y0, y1) = self._ends[p]
-        tx[idx] = np.where(ds == 0.0, x0, x1)
-        ty[idx] = np.where(ds == 0.0, y0, y1)
-        inner = idx[(ds != 0.0) & (ds != length)]
-        if inner.size:  # a stop inside the path: the chord, as PathFollower
-            tx[inner], ty[inner] = unit_tangents(path, t[inner], d[inner], length, closed)
-        return tx, ty
-
-    def _events(
-        self,
-        rows: Rows,
-        phi: FloatArray,
-        once: BoolArray,
-        ended: BoolArray,
-        moved: FloatArray,
-        plain: bool,
-    ) -> None:
-        """Ids that finished (reached their end time in "once": a row standing still at
-        the end is not done, as a PathFollower at speed 0 never completes) or passed a leg
-        end, from the kept phase ``old`` (at the last update) to ``phi``.
-
-        ``phi`` is reduced to a period (see :meth:`_place`), so the legs crossed are counted
-        on the unreduced phase ``phi + j·period``, ``j`` the whole periods between it and
-        ``old + σ·moved`` (``moved``: the legs this update covers). Counts telescope from
-        update to update, so a leg end is counted once whatever the rounding near it.
-        ``plain``: neither phase was reduced (the common case): the legs crossed are the
-        difference of their floors."""
-        c = self._cols
-        old = c["phi"][rows]
-        fin = ended & ~c["done"][rows]
-        c["done"][rows] |= fin
-        if plain:
-            laps = np.where(once, 0.0, legs_passed_rows(old, phi))
-            crossed = laps > 0.0
-            ids = c["id"][rows]
-            self._finished, self._looped = ids[fin], ids[crossed]
-            counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE)
-            self._loop_counts = counts.astype(np.int64)
-            self._find_passes(rows, old, phi, c["sign"][rows] * moved)
-            return
-        legs = np.maximum(_legs(c["mode"][rows]), 1.0)
-        with np.errstate(over="ignore", invalid="ignore"):  # huge moves: counted as many
-            ahead = old + c["sign"][rows] * moved
-            whole = np.rint((ahead - phi) / legs) * legs
-            up = (np.floor(phi) + whole) - np.floor(old)
-            down = np.ceil(old) - (np.ceil(phi) + whole)
-            laps = np.where(once, 0.0, np.where(ahead > old, up, down))
-            vast = ~(np.abs(moved) < 2.0**50)  # j past exact integers: "very many" legs
-            laps = np.where(vast & ~once & (moved != 0.0), np.inf, laps)
-            unreduced = np.where(once, phi, phi + whole)
-            unreduced = np.where(np.isfinite(unreduced), unreduced, ahead)
-        crossed = laps > 0.0
-        ids = c["id"][rows]
-        self._finished, self._looped = ids[fin], ids[crossed]
-        self._loop_counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE).astype(np.int64)
-        self._find_passes(rows, old, unreduced, ahead - old)
-
-    def _find_passes(self, rows: Rows, a: FloatArray, b: FloatArray, rate: FloatArray) -> None:
-        """The markers rows passed moving their phase from ``a`` to ``b`` (unreduced) in
-        this update; ``rate``: the phase change the clock's step makes."""
-        if not self._marker_names.size:
-            return
-        c = self._cols
-        mode, pidx = c["mode"][rows], c["path"][rows]
-        self._passes = marker_passes(
-            c["id"][rows],
-            a,
-            b,
-            rate,
-            self._marker_fractions[pidx],
-            (mode == _ONCE, mode == _PINGPONG, self._closed_paths[pidx]),
-            self._marker_names,
-            (self._since, self._clock.now),
-        )
-
     # -- state ------------------------------------------------------------------------------
+
     def __len__(self) -> int:
-        return self._n + len(self._staged)
+        return self._store.n + len(self._store.staged)
 
     @property
     def count(self) -> int:
@@ -680,27 +240,22 @@ class FollowerBatch(DrivenBatch):
     def capacity(self) -> int:
         """Rows the batch holds before it grows (it doubles)."""
         self._apply_staged()
-        return self._cap
+        return self._store.capacity
 
     @property
     def id_index_size(self) -> int:
         """Entries of the id index: the ids are a column of the rows, increasing, searched
         by bisection, so it is the capacity (bounded by the most rows held at once)."""
-        return self.capacity
-
-    def _flush(self) -> None:
-        """Place the rows added since the last update (their phase is their start's)."""
         self._apply_staged()
-        if self._pending < self._n:
-            self._place(slice(self._pending, self._n))
-            self._pending = self._n
+        return self._store.id_index_size
 
     def _view(self, name: str) -> Any:
+        """A read-only view of the live rows of one column (placed first if it needs it)."""
         if name in _PLACED:
             self._flush()
         else:
             self._apply_staged()
-        out = self._cols[name][: self._n]
+        out = self._cols[name][: self._store.n]
         out.flags.writeable = False  # a view: read it, do not write it
         return out
 
@@ -725,7 +280,7 @@ class FollowerBatch(DrivenBatch):
         if not self._ang_ok:  # computed on the first read after an update (atan2 is slow)
             if not self._tan_ok:
                 self._all_tangents()
-            c, n = self._cols, self._n
+            c, n = self._cols, self._store.n
             h = c["head"][:n]
             c["ang"][:n] = headings(h * c["tx"][:n], h * c["ty"][:n]) + c["aoff"][:n]
             self._ang_ok = True
@@ -743,7 +298,7 @@ class FollowerBatch(DrivenBatch):
         """``(N,)`` ``distances / length``: 0 at each row's path start, 1 at its end (set
         with :meth:`set_progress`)."""
         self._flush()
-        n = self._n
+        n = self._store.n
         out: FloatArray = self._cols["dist"][:n] / self._cols["length"][:n]
         return out
 
@@ -752,7 +307,7 @@ class FollowerBatch(DrivenBatch):
         """``(N,)`` path units to the end of each row's current leg in its direction of
         travel (``PathFollower.remaining``)."""
         self._flush()
-        c, n = self._cols, self._n
+        c, n = self._cols, self._store.n
         return remaining_rows(c["dist"][:n], c["length"][:n], c["head"][:n])
 
     @property
@@ -840,25 +395,3 @@ class FollowerBatch(DrivenBatch):
             f"FollowerBatch({len(self)} rows, {len(self._paths)} path(s), "
             f"inversion={self._inversion!r})"
         )
-
-
-# -- argument checks (pure; the shared ones are in _inputs) --------------------------------
-def _legs(mode: npt.NDArray[np.int8]) -> FloatArray:
-    """Legs a period: 1 in "loop", 2 in "pingpong" (there and back), 0 in "once"."""
-    out: FloatArray = _LEGS_OF_MODE.take(mode)  # (take: np.choose costs ~10x more here)
-    return out
-
-
-def _lookup(i: int, path: Any, inversion: str, tol: float, n: int) -> ArcLookup:
-    try:
-        return ArcLookup(path, inversion, tol)
-    except ValueError as exc:
-        raise ValueError(f"paths[{i}]: {exc}" if n > 1 else str(exc)) from None
-
-
-def _check_one(i: int, path: Any, n: int) -> tuple[float, int, bool]:
-    try:
-        return check_path(path)
-    except (TypeError, ValueError) as exc:
-        where = f"paths[{i}]: " if n > 1 else ""
-        raise type(exc)(f"{where}{exc}") from None

@@ -24,9 +24,9 @@ form of the same function, and the blend is ``start + e·step`` rather than
 ``(1 − e)·start + e·end`` (within an ulp).
 
 Per frame the cost is a handful of whole-array passes plus one ease call per distinct
-easing: rows are bucketed by easing (:mod:`tweenlib.batch._rows`) and the loop phase is two
-subtractions (:mod:`tweenlib.batch._phase`), the exact ``fmod`` running only for rows that
-reached a loop end this frame. The ease call is the easing's unchecked kernel
+easing: rows are bucketed by easing (a grouped :mod:`tweenlib.batch._store`) and the loop
+phase is two subtractions (:mod:`tweenlib.batch._phase`), the exact ``fmod`` running only
+for rows that reached a loop end this frame. The ease call is the easing's unchecked kernel
 (:func:`tweenlib.easing._core.kernel`: ``p`` is clipped to [0, 1] already, so the public
 range checks are skipped) writing into a scratch buffer that is blended at once.
 
@@ -34,7 +34,7 @@ Limits, each refused at the call with the argument named: inputs are real number
 (bools, complex, datetimes, strings and objects raise ``TypeError``); a duration is 0 or
 between the smallest normal float (``1/duration`` finite) and a quarter of the largest; the
 clock stops at half the largest float (a ``dt`` past it raises). Ids come from a counter and
-are never reused; the id index holds live ids only (:mod:`tweenlib.batch._rows`), so it
+are never reused; the id index holds live ids only (:mod:`tweenlib.batch._id_index`), so it
 stays within about twice the live rows however many were ever added (:attr:`~TweenBatch.
 id_index_size`). An update costs the same whatever its ``dt``: the loop is found with
 ``fmod``, never walked, ``looped`` names a row at most once per update and a ``repeat=-1``
@@ -57,11 +57,10 @@ from tweenlib._validate import choice, non_negative
 from tweenlib.batch import _inputs as check
 from tweenlib.batch._driven import DrivenBatch
 from tweenlib.batch._phase import LOOP_DUST, end_margin, locate, loop_origin, loop_threshold, split
-from tweenlib.batch._rows import IntArray, Rows
+from tweenlib.batch._store import Column, ColumnStore, IntArray
 from tweenlib.easing import Easing, Steps, kernel, linear
 from tweenlib.interpolate import HUE_METHODS, SPACES, lerp_color_array
-from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, check_dt, check_repeat
-from tweenlib.tween.clock import Clock
+from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE, check_repeat
 from tweenlib.typing import EaseLike, FloatArray
 
 __all__ = ["TweenBatch"]
@@ -91,6 +90,27 @@ _MAX = float(np.finfo(np.float64).max)
 #: that cannot overflow (``_Group.wide``). Below it, ``start + e·step`` stays finite for any
 #: ease with |e| < 2**20.
 WIDE = _MAX / 2.0**20
+
+
+class _Rows(ColumnStore):
+    """The batch's grouped store: ``cols``, the per-frame fields (column-major, ``(fields,
+    capacity)``), and ``consts``, the re-location constants (row-major, ``(capacity,
+    _CONSTS)``)."""
+
+    def __init__(self, n_fields: int, capacity: int) -> None:
+        blocks = {"cols": Column(np.float64, before=(n_fields,)),
+                  "consts": Column(np.float64, after=(_CONSTS,))}  # fmt: skip
+        super().__init__(blocks, capacity, grouped=True)
+
+    @property
+    def cols(self) -> FloatArray:
+        out: FloatArray = self.blocks["cols"]
+        return out
+
+    @property
+    def consts(self) -> FloatArray:
+        out: FloatArray = self.blocks["consts"]
+        return out
 
 
 class _Group:
@@ -172,17 +192,14 @@ class TweenBatch(DrivenBatch):
                                  f"got {width}")  # fmt: skip
         choice("hue", hue, HUE_METHODS)
         self._width, self._space, self._hue = width, space, hue
-        self._rows = Rows(_FIELDS + 4 * width, _CONSTS, capacity)
+        self._rows = _Rows(_FIELDS + 4 * width, capacity)
         self._groups: list[_Group] = []
         self._group_of: dict[Any, int] = {}
-        self._clock = Clock()
+        self._clock = self._rows.clock  # (the store's: one object for the batch's life)
         # ids, loops crossed, done, forever (of the rows re-located in the last update)
         self._report: tuple[IntArray, FloatArray, Any, Any] | None = None
         self._reports: tuple[IntArray, IntArray, IntArray] = (_NO_IDS, _NO_IDS, _NO_IDS)
         self._ends: IntArray | None = None  # positions shown at a loop's end (_pin_ends)
-        self._staged: list[tuple[Any, ...]] = []  # rows added since the last sync …
-        self._staged_ids: list[int] = []  # … and their ids
-        self._doomed: list[IntArray] = []  # positions removed since the last sync
         self._buffers(self._rows.capacity)
 
     def _buffers(self, cap: int) -> None:
@@ -223,7 +240,7 @@ class TweenBatch(DrivenBatch):
         """Entries of the id → row index: within about twice the live rows, however many
         rows were ever added (ids are never reused; removed ones are compacted away)."""
         self._sync()
-        return self._rows.index.size
+        return self._rows.id_index_size
 
     def __len__(self) -> int:
         self._sync()
@@ -307,7 +324,7 @@ class TweenBatch(DrivenBatch):
         return tuple(self._rows.cols[self._block(_VALUE), i].tolist())
 
     def _find(self, ids: IntArray) -> IntArray:
-        return self._rows.index.find(ids)
+        return self._rows.find(ids)
 
     # ------------------------------------------------------------------ rows
     def add(
@@ -339,10 +356,7 @@ class TweenBatch(DrivenBatch):
             raise ValueError(
                 "repeat = -1 needs duration > 0 (it would loop forever in no time), got 0.0"
             )
-        row_id = int(self._rows.reserve(1)[0])
-        self._staged.append((*row, float(yoyo)))
-        self._staged_ids.append(row_id)
-        return row_id
+        return self._rows.stage((*row, float(yoyo)))
 
     def _row(self, name: str, value: Any) -> tuple[float, ...]:
         """One value as ``width`` floats, checked in plain Python for numbers, tuples and
@@ -366,13 +380,11 @@ class TweenBatch(DrivenBatch):
     def _sync(self) -> None:
         """Apply the removals and store the rows staged since the last frame, in one go
         each (single ``add``/``remove`` calls cost no row moves of their own)."""
-        if self._doomed:
-            self._rows.delete(np.concatenate(self._doomed))
-            self._doomed = []
-        if self._staged:
-            starts, ends, durs, eases, delays, reps, yoyos = zip(*self._staged, strict=True)
-            ids = np.array(self._staged_ids, dtype=np.int64)
-            self._staged, self._staged_ids = [], []
+        store = self._rows
+        store.apply_removals()
+        if store.staged:
+            staged, ids = store.take_staged()
+            starts, ends, durs, eases, delays, reps, yoyos = zip(*staged, strict=True)
             self._store(np.array(starts), np.array(ends), np.array(durs), list(eases),
                         np.array(delays), np.array(reps), np.array(yoyos), ids)  # fmt: skip
 
@@ -488,7 +500,7 @@ class TweenBatch(DrivenBatch):
             wide = [False] * m
         groups = np.array([self._group(e, w) for e, w in zip(eases, wide, strict=True)],
                           dtype=np.int64)  # fmt: skip
-        self._rows.insert(groups, cols, np.ascontiguousarray(k.T), ids)
+        self._rows.insert({"cols": cols, "consts": np.ascontiguousarray(k.T)}, ids, groups)
         if self._rows.capacity > self._flag.size:
             self._buffers(self._rows.capacity)
 
@@ -503,28 +515,21 @@ class TweenBatch(DrivenBatch):
     def remove(self, ids: int | npt.ArrayLike) -> None:
         """Remove rows by id (an int or an array of ids); unknown or repeated ids raise
         ``ValueError`` and nothing is removed."""
-        if self._staged:
+        store = self._rows
+        if store.staged:
             self._sync()  # (staged rows have no position yet)
-        index = self._rows.index
-        if type(ids) is int and (at := index.find_one(ids)) >= 0:
-            self._doomed.append(np.array([at], dtype=np.int64))  # one row: no numpy checks
-            index.drop(np.array([ids], dtype=np.int64))
+        if type(ids) is int and (at := store.find_one(ids)) >= 0:
+            store.remove(np.array([at], dtype=np.int64))  # one row: no numpy checks
             return
-        pos = self._rows_of(ids, distinct=True)
-        index.drop(self._rows.ids[pos])  # gone for every lookup from now on
-        self._doomed.append(pos)  # the rows themselves go at the next _sync
+        # gone for every lookup from now on; the rows themselves go at the next _sync
+        store.remove(self._rows_of(ids, distinct=True))
 
     # ------------------------------------------------------------------ driving
     def _advance(self, dt: float) -> None:
         """``update(dt)``: advance every row by ``dt`` seconds (finite, >= 0) and recompute
         :attr:`values`; :attr:`finished`, :attr:`looped` and :attr:`loop_counts` report this
         update."""
-        step = check_dt(dt)
-        if self._clock.now + step > check.MAX_TIME:
-            raise ValueError(
-                f"dt = {dt!r} would carry the batch clock past {check.MAX_TIME!r} s, half "
-                f"the largest float (time is {self._clock.now!r})"
-            )
+        step = self._rows.step_of(dt)
         self._sync()
         self._clear_reports()
         if step == 0.0:
