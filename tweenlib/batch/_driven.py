@@ -49,9 +49,29 @@ The same model in both batches, so a game can keep one id per enemy across them:
   for a live id and False for anything else;
 - ``finished``, ``looped`` (ascending ``int64`` ids) and ``loop_counts`` (``int64``, one per
   id of ``looped``) report the last ``update`` / ``drive``: rows that reached their end in
-  it, and rows that crossed loop ends in it, each at most once. Only the next update
+  it, and rows whose next loop began in it, each at most once. Only the next update
   replaces them (``dt = 0`` or a killed batch: empty); adding or removing rows does not, so
   a row removed after the update is still named;
+- **one loop rule** for both batches, the ``Tweener``'s (a ``Tween``'s ``on_repeat``,
+  :mod:`tweenlib.tween._loops`): a *loop boundary* is where one loop ends and the next
+  begins (a tween row's ``k × duration`` past its delay; a follower row's lap end in
+  ``"loop"`` or turn in ``"pingpong"``), and a row is named in ``looped`` by the update in
+  which its time passes the boundary, so that the next loop has begun. An update ending
+  exactly on a boundary does not name the row; the next update that moves it on does (a
+  ``dt = 0`` update, or a follower standing still at speed 0, does not move it on; a
+  follower's seek is a jump and begins no loop). ``loop_counts`` is the number of loops
+  begun in the update, so the same total time cut into different updates gives the same
+  total count per id: the boundaries strictly inside the time the row has moved through
+  (a row's own starting point is not one). Two rows of the same period added in the same
+  order get the same id and are named in the same updates, one in each batch;
+- what a row *shows* on a boundary is its batch's value model: a :class:`TweenBatch` row
+  shows the end of the loop that ends there (the ``Tween``'s rule); a :class:`FollowerBatch`
+  row shows ``PathFollower``'s point (a ``"loop"`` lap's start, a ``"pingpong"`` turn with
+  the return heading), whose stops are passed on arrival. ``PathFollower.on_loop`` keeps
+  that arrival rule: it is one of the follower's stop events (knots, markers, lap ends,
+  turns), fired in travel order with them, so on an update ending exactly on a lap end or
+  turn it fires one update before the batch names the row (at any other time they agree);
+  a follower batch's ``markers_passed`` keeps the arrival rule too, as ``on_marker``;
 - ``done``: per row, in row order; ``len(batch)``: the live rows (rows just added count,
   removed ones do not); ``capacity``: rows held before the storage doubles;
   ``id_index_size``: entries of the id → row index, bounded by about twice the most rows

@@ -51,10 +51,11 @@ _EMPTY = np.zeros(0, dtype=np.int64)
 
 def _columns(dim: int) -> dict[str, Column]:
     """The store's columns (besides ``"id"``): floats, the path index, the mode code, the
-    done flag and the ``(dim,)`` point of each row."""
+    done flag, the leg end owed to ``looped`` (:meth:`FollowerMotion._report`) and the
+    ``(dim,)`` point of each row."""
     cols = {name: Column(np.float64) for name in _FLOATS}
     cols.update(path=Column(np.intp), mode=Column(np.int8), done=Column(np.bool_),
-                pos=Column(np.float64, after=(dim,)))  # fmt: skip
+                owed=Column(np.bool_), pos=Column(np.float64, after=(dim,)))  # fmt: skip
     return cols
 
 
@@ -155,6 +156,7 @@ class FollowerMotion(DrivenBatch):
         rows = self._store.append(ids)
         c = self._cols
         c["path"][rows], c["mode"][rows], c["done"][rows] = pidx, modes, False
+        c["owed"][rows] = False
         c["length"][rows] = self._lengths[pidx]
         c["lat"][rows], c["aoff"][rows] = num["lateral_offset"], num["angle_offset"]
         c["phi0"][rows] = c["phi"][rows] = num["start"] / c["length"][rows]
@@ -338,11 +340,7 @@ class FollowerMotion(DrivenBatch):
         c["done"][rows] |= fin
         if plain:
             laps = np.where(once, 0.0, legs_passed_rows(old, phi))
-            crossed = laps > 0.0
-            ids = c["id"][rows]
-            self._finished, self._looped = ids[fin], ids[crossed]
-            counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE)
-            self._loop_counts = counts.astype(np.int64)
+            self._report(rows, fin, laps, phi, moved > 0.0)
             self._find_passes(rows, old, phi, c["sign"][rows] * moved)
             return
         legs = np.maximum(legs_of(c["mode"][rows]), 1.0)
@@ -356,11 +354,27 @@ class FollowerMotion(DrivenBatch):
             laps = np.where(vast & ~once & (moved != 0.0), np.inf, laps)
             unreduced = np.where(once, phi, phi + whole)
             unreduced = np.where(np.isfinite(unreduced), unreduced, ahead)
+        self._report(rows, fin, laps, phi, moved > 0.0)
+        self._find_passes(rows, old, unreduced, ahead - old)
+
+    def _report(
+        self, rows: Rows, fin: BoolArray, laps: FloatArray, phi: FloatArray, moving: BoolArray
+    ) -> None:
+        """``finished``, ``looped`` and ``loop_counts`` of this update from ``laps``, the
+        leg ends the rows arrived at (:func:`~tweenlib.follow.phase.legs_passed_rows`: on
+        arrival, as ``PathFollower.on_loop``), reported by the batches' rule
+        (:mod:`tweenlib.batch._driven`: when the next leg begins): a leg end landed on
+        exactly (``phi`` whole) is owed, in the ``owed`` column, to the next update that
+        moves the row on (``moving``: the step moves its phase)."""
+        c = self._cols
+        owed = c["owed"][rows]
+        landed = (laps > 0.0) & (phi == np.floor(phi))
+        laps = laps - landed + (owed & moving)
+        c["owed"][rows] = landed | (owed & ~moving)
         crossed = laps > 0.0
         ids = c["id"][rows]
         self._finished, self._looped = ids[fin], ids[crossed]
         self._loop_counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE).astype(np.int64)
-        self._find_passes(rows, old, unreduced, ahead - old)
 
     def _find_passes(self, rows: Rows, a: FloatArray, b: FloatArray, rate: FloatArray) -> None:
         """The markers rows passed moving their phase from ``a`` to ``b`` (unreduced) in

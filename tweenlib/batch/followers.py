@@ -33,7 +33,8 @@ built once per path and checked to ``tol`` × the path length in position (see
 Angles are computed on the first read after an update (``atan2`` is the slowest step), and
 rows added between frames are placed on the next read or update. After each update,
 ``finished`` holds the ids of the "once" rows that reached their end in it, ``looped``
-those that passed a lap end or a pingpong turn, and ``markers_passed`` every pass of a
+those whose next lap or leg began (as ``TweenBatch``'s: :mod:`tweenlib.batch._driven`'s
+loop rule), and ``markers_passed`` every pass of a
 marker (``markers={name: Marker}``, as ``PathFollower``'s, on every path of the batch), so a
 game reacts without per-row callbacks.
 
@@ -209,6 +210,7 @@ class FollowerBatch(FollowerMotion):
         c["t0"][slots] = self._clock.now
         self._set_timing(slots, c["speed"][slots])
         c["done"][slots] = once & (phi >= 1.0) & (c["leg"][slots] != np.inf)
+        c["owed"][slots] = False  # (a jump begins no leg: nothing is reported for it)
         near = self._near
         self._place(slots)
         self._near = near  # (the kept phases of the other rows are as they were)
@@ -350,12 +352,15 @@ class FollowerBatch(FollowerMotion):
 
     @property
     def looped(self) -> IntArray:
-        """Ids of the rows that passed a lap end or a pingpong turn in the last update."""
+        """Ids of the rows whose next lap or leg began in the last update: the update that
+        moves a row past a lap end or a pingpong turn (one ending exactly on it does not
+        name the row, the next that moves it on does: the batches' one loop rule,
+        :mod:`tweenlib.batch._driven`, where ``PathFollower.on_loop`` fires on arrival)."""
         return self._looped
 
     @property
     def loop_counts(self) -> IntArray:
-        """How many lap ends or turns each row of ``looped`` passed in the last update."""
+        """How many laps or legs each row of ``looped`` began in the last update."""
         return self._loop_counts
 
     @property

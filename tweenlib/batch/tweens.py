@@ -290,7 +290,7 @@ class TweenBatch(DrivenBatch):
 
         A boundary is crossed when the next loop begins, as ``on_repeat`` fires: an update
         ending exactly on it shows the loop that ended there, and the update that leaves it
-        reports the row."""
+        reports the row (the batches' one loop rule, :mod:`tweenlib.batch._driven`)."""
         return self._reported()[1]
 
     @property
