@@ -116,6 +116,7 @@ class FollowerMotion(DrivenBatch):
         self._since = 0.0  # the clock at the start of the last update
         self._tan_ok = self._ang_ok = True  # (no rows yet)
         self._near = True  # the phases kept are not reduced to a period (see _place)
+        self._owing = False  # some row may owe a leg end to looped (see _report)
 
     def _init_markers(
         self, markers: Mapping[str, Marker] | None, infos: list[tuple[float, int, bool]]
@@ -340,7 +341,7 @@ class FollowerMotion(DrivenBatch):
         c["done"][rows] |= fin
         if plain:
             laps = np.where(once, 0.0, legs_passed_rows(old, phi))
-            self._report(rows, fin, laps, phi, moved > 0.0)
+            self._report(rows, fin, laps, phi, moved)
             self._find_passes(rows, old, phi, c["sign"][rows] * moved)
             return
         legs = np.maximum(legs_of(c["mode"][rows]), 1.0)
@@ -354,27 +355,39 @@ class FollowerMotion(DrivenBatch):
             laps = np.where(vast & ~once & (moved != 0.0), np.inf, laps)
             unreduced = np.where(once, phi, phi + whole)
             unreduced = np.where(np.isfinite(unreduced), unreduced, ahead)
-        self._report(rows, fin, laps, phi, moved > 0.0)
+        self._report(rows, fin, laps, phi, moved)
         self._find_passes(rows, old, unreduced, ahead - old)
 
     def _report(
-        self, rows: Rows, fin: BoolArray, laps: FloatArray, phi: FloatArray, moving: BoolArray
+        self, rows: Rows, fin: BoolArray, laps: FloatArray, phi: FloatArray, moved: FloatArray
     ) -> None:
         """``finished``, ``looped`` and ``loop_counts`` of this update from ``laps``, the
         leg ends the rows arrived at (:func:`~tweenlib.follow.phase.legs_passed_rows`: on
-        arrival, as ``PathFollower.on_loop``), reported by the batches' rule
-        (:mod:`tweenlib.batch._driven`: when the next leg begins): a leg end landed on
-        exactly (``phi`` whole) is owed, in the ``owed`` column, to the next update that
-        moves the row on (``moving``: the step moves its phase)."""
+        arrival, as ``PathFollower.on_loop``; a fresh array, changed here), reported by the
+        batches' rule (:mod:`tweenlib.batch._driven`: when the next leg begins): a leg end
+        landed on exactly (``phi`` whole) is owed, in the ``owed`` column, to the next
+        update that moves the row on (``moved``: the legs this update's step covers).
+
+        Only the rows that arrived somewhere, and those owing (none, most frames), are
+        looked at: a frame with neither costs one comparison and one scan of the rows."""
         c = self._cols
-        owed = c["owed"][rows]
-        landed = (laps > 0.0) & (phi == np.floor(phi))
-        laps = laps - landed + (owed & moving)
-        c["owed"][rows] = landed | (owed & ~moving)
-        crossed = laps > 0.0
+        hit = np.flatnonzero(laps > 0.0)
+        landed = hit[phi[hit] == np.floor(phi[hit])]
+        if landed.size:
+            laps[landed] -= 1.0
+        if self._owing or landed.size:
+            owed = c["owed"][rows]
+            if self._owing:
+                pay = owed & (moved > 0.0)
+                laps += pay
+                owed &= ~pay
+            owed[landed] = True
+            c["owed"][rows] = owed
+            self._owing = bool(owed.any())
+            hit = np.flatnonzero(laps > 0.0)
         ids = c["id"][rows]
-        self._finished, self._looped = ids[fin], ids[crossed]
-        self._loop_counts = np.minimum(laps[crossed], MAX_REPEATS_PER_UPDATE).astype(np.int64)
+        self._finished, self._looped = ids[fin], ids[hit]
+        self._loop_counts = np.minimum(laps[hit], MAX_REPEATS_PER_UPDATE).astype(np.int64)
 
     def _find_passes(self, rows: Rows, a: FloatArray, b: FloatArray, rate: FloatArray) -> None:
         """The markers rows passed moving their phase from ``a`` to ``b`` (unreduced) in
