@@ -401,19 +401,15 @@ def test_zero_duration_rows_end_at_their_delay() -> None:
 
 
 # --- rows: add, remove, growth ----------------------------------------------------------
-def _check_layout(batch: TweenBatch) -> None:
-    batch._sync()  # (staged adds and removals are applied at the next read or update)
-    rows = batch._rows
-    assert rows.lo[:1] in ([], [0]) and rows.hi[-1:] in ([], [rows.n])
-    for g, group in enumerate(batch._groups):
-        assert rows.hi[g] >= rows.lo[g] and (g == 0 or rows.lo[g] == rows.hi[g - 1])
-        for i in range(rows.lo[g], rows.hi[g]):
-            assert batch._rows.cols[-1, i] == easing.names().index(_name(group.ease))
-    assert (batch.index_of(batch.ids) == np.arange(rows.n)).all()
-
-
-def _name(ease: Any) -> str:
-    return next(n for n in easing.names() if easing.get(n) is ease)
+def _check_layout(batch: TweenBatch, live: dict[int, Tween]) -> None:
+    """Rows of one easing are adjacent, and each row's easing is the one it was added
+    with (its tween's end value names it)."""
+    eases = batch.eases
+    runs = [e for i, e in enumerate(eases) if i == 0 or eases[i - 1] is not e]
+    assert len(runs) == len(set(runs)) <= batch.groups
+    for row_id, row in zip(batch.ids.tolist(), range(len(eases)), strict=True):
+        assert eases[row] is easing.get(easing.names()[int(live[row_id].end)])
+    assert (batch.index_of(batch.ids) == np.arange(len(batch))).all()
 
 
 @given(
@@ -446,7 +442,7 @@ def test_add_remove_keeps_rows_bucketed(ops: list[tuple[bool, list[str]]], rnd: 
                     batch.remove(i)  # (deferred: applied in one go at the next read)
             for i in gone:
                 del live[i]
-        _check_layout(batch)
+        _check_layout(batch, live)
         batch.update(0.125)
         for i, tw in live.items():
             tw.update(0.125)
@@ -602,7 +598,7 @@ def test_bad_eases_name_the_row_and_the_closest_names() -> None:
         batch.add(0.0, 1.0, 1.0, "inoutcubic")
     with pytest.raises(TypeError, match=r"ease must be a built-in easing name.*got <function"):
         batch.add(0.0, 1.0, 1.0, lambda t: t)
-    assert len(batch) == 0 and batch._groups == []
+    assert len(batch) == 0 and batch.groups == 0
 
 
 def test_bad_ids_and_dt() -> None:

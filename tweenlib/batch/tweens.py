@@ -273,6 +273,33 @@ class TweenBatch(DrivenBatch):
         return view
 
     @property
+    def eases(self) -> tuple[Easing, ...]:
+        """The easing of each row, in row order (the order of :attr:`values`). Rows of one
+        easing are adjacent: the batch keeps them bucketed so that a frame runs each easing
+        once, on a slice.
+
+        >>> batch = TweenBatch()
+        >>> for ease in ("out_quad", "linear", "out_quad"):
+        ...     row = batch.add(0.0, 1.0, 1.0, ease)
+        >>> [e.__name__ for e in batch.eases], batch.groups
+        (['out_quad', 'out_quad', 'linear'], 2)
+        """
+        self._sync()
+        store = self._rows
+        out: list[Easing] = []
+        for group, lo, hi in zip(self._groups, store.lo, store.hi, strict=True):
+            out.extend([group.ease] * (hi - lo))
+        return tuple(out)
+
+    @property
+    def groups(self) -> int:
+        """How many row groups the batch keeps: one per easing it was given (and per
+        overflow-safe form, for rows of values near the float limit). A group emptied by
+        removals stays, empty, for rows of its easing added later; a refused call adds none."""
+        self._sync()
+        return len(self._groups)
+
+    @property
     def done(self) -> np.ndarray[Any, np.dtype[np.bool_]]:
         """Per row: has it played to its end (never, for ``repeat=-1``)."""
         self._sync()
