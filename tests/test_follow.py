@@ -1121,21 +1121,6 @@ def test_tweener_follow_path_adds_a_follower_that_kill_and_tweens_of_find() -> N
 # -- the lean per-frame path --------------------------------------------------------------------
 
 
-class _General(PathFollower):
-    """A follower that never takes the lean path: every frame goes through the engine's
-    general path, and the path is called through its public methods."""
-
-    __slots__ = ()
-
-    @property
-    def _lean(self) -> bool:
-        return False
-
-    @_lean.setter
-    def _lean(self, value: bool) -> None:
-        pass
-
-
 def _tweenlib_paths() -> dict[str, Any]:
     from tweenlib.curves import BSpline, CatmullRom, CubicBezier
 
@@ -1187,9 +1172,10 @@ class _Holder:
 
 
 def _make_pair(cfg: dict[str, Any]) -> tuple[list[Any], list[Any]]:
-    """The same follower twice, ``(follower, log, target)``: lean, and always general."""
+    """The same follower twice, ``(follower, log, target)``: lean, and always general
+    (``frames="general"``: the engine's general path, the path's public calls)."""
     out = []
-    for cls in (PathFollower, _General):
+    for frames in ("auto", "general"):
         log = Log()
         kw: dict[str, Any] = dict(log.kw()) if cfg["callbacks"] else {}
         if cfg["by_speed"]:
@@ -1203,16 +1189,15 @@ def _make_pair(cfg: dict[str, Any]) -> tuple[list[Any], list[Any]]:
             target = Sprite() if cfg["target"] == "pos" else _Holder()
             kw.update(target=target, attr=cfg["target"])
         path = LEAN_PATHS[cfg["path"]]
-        f = cls(
+        f = PathFollower(
             path,
             mode=cfg["mode"],
             start=cfg["start"] * path.length,
             lateral_offset=cfg["lateral"],
             rotate=cfg["rotate"],
+            frames=frames,
             **kw,
         )
-        if cls is _General:
-            f._eval = None  # and the public path calls
         out.append([f, log, target])
     return out[0], out[1]
 
@@ -1293,15 +1278,53 @@ def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
     f = PathFollower(LEAN_PATHS["open"], speed=50.0, target=s, rotate=True)
     for _ in range(5):
         f.update(0.125)
-    assert len(general) == 1 and s.pos == f.position and f._lean
+    assert len(general) == 1 and s.pos == f.position and f.frame_path == "lean"
     f.pause()
-    assert not f._lean
+    assert f.frame_path == "general"
     f.resume()
     f.update(0.125)
     f.update(0.125)
     assert len(general) == 2
     f.update(100.0)  # past the end: the general path completes it, exactly at the end
     assert len(general) == 3 and f.done and f.position == LEAN_PATHS["open"].evaluate(4.0)
+
+
+def test_frames_general_keeps_every_frame_on_the_general_path(monkeypatch: pytest.MonkeyPatch):
+    """``frames="general"``: every frame through the engine's general _sync, and the path
+    called through its public methods (no scalar evaluator); a bad policy is refused."""
+    from tweenlib.tween.animation import Animation
+
+    general = []
+    real_sync = Animation._sync
+
+    def counting(self: Any, sink: Any) -> float:
+        general.append(self)
+        return real_sync(self, sink)
+
+    monkeypatch.setattr(Animation, "_sync", counting)
+    from tweenlib.curves import LinearBezier
+
+    path = LinearBezier((0.0, 0.0), (4.0, 0.0))
+    f = PathFollower(path, speed=1.0, frames="general")
+    lean = PathFollower(path, speed=1.0)
+    calls = []
+    public = LinearBezier.t_at_distance
+
+    def t_at_distance(self: Any, s: Any) -> Any:
+        calls.append(s)
+        return public(self, s)
+
+    monkeypatch.setattr(LinearBezier, "t_at_distance", t_at_distance)
+    for _ in range(5):
+        f.update(0.125)
+        assert f.frame_path == "general"
+    assert len(general) == 5 and len(calls) == 5
+    for _ in range(5):
+        lean.update(0.125)
+    assert len(general) == 6 and len(calls) == 5  # (its scalar pieces, taken at the start)
+    assert f.position == lean.position == (0.625, 0.0)
+    with pytest.raises(ValueError, match="frames must be one of"):
+        PathFollower(path, speed=1.0, frames="lean")  # type: ignore[arg-type]
 
 
 def test_scalar_evaluator_equals_the_public_calls():

@@ -58,6 +58,7 @@ class FollowerEngine(Animation):
         "_distance",
         "_ease",
         "_eval",
+        "_general",
         "_has_target",
         "_lateral",
         "_lean",
@@ -103,6 +104,7 @@ class FollowerEngine(Animation):
     _quick: bool  # ... and no events to look for
     _look_on: bool  # an angle or a lateral offset to compute each frame
     _lean: bool  # True while a frame may take the lean path (see _sync)
+    _general: bool  # frames="general": never the lean path, the path's public calls
     _phi: float
     _distance: float
     _spline_t: float
@@ -327,7 +329,11 @@ class FollowerEngine(Animation):
                     return 0.0
                 # (its target is gone: the general path below kills the follower)
         left = super()._sync(sink)
-        self._lean = self._started and not (self._finished or self._killed) and self._rate > 0.0
+        self._lean = (
+            self._started
+            and not (self._finished or self._killed or self._general)
+            and self._rate > 0.0
+        )
         return left
 
     def _advance(self, b: float, sink: Sink) -> None:

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
-from tweenlib._validate import finite_array, real
+from tweenlib._validate import choice, finite_array, real
 from tweenlib.follow._engine import FollowerEngine, Point
 from tweenlib.follow.core import (
     FollowPath,
@@ -36,7 +36,10 @@ from tweenlib.follow.phase import (
 )
 from tweenlib.typing import EaseLike, FloatArray
 
-__all__ = ["PathFollower", "follow_path"]
+__all__ = ["FRAMES", "PathFollower", "follow_path"]
+
+#: The per-frame path policies of ``PathFollower(frames=...)``.
+FRAMES = ("auto", "general")
 
 
 class PathFollower(FollowerEngine):
@@ -84,6 +87,12 @@ class PathFollower(FollowerEngine):
     - ``snap``: write whole pixels (each coordinate ``⌊x + ½⌋``, rounding half up as a
       pygame ``Rect`` attribute is written) for crisp pixel-art sprites; ``position``
       stays exact.
+    - ``frames``: ``"auto"`` (a running follower's plain frames take the lean per-frame
+      path, through a tweenlib curve's unchecked scalar pieces: :attr:`frame_path`) or
+      ``"general"`` (every frame through the engine's general path, and the path called
+      through its public methods only). Both give the same values, events and writes to the
+      bit; ``"general"`` is for checking that, or for a path whose public methods must be
+      the ones called.
 
     ``angle`` (degrees, the ``pygame.transform.rotate`` convention for a sprite drawn facing
     +x) is ``−degrees(atan2(dy, dx)) + angle_offset`` of the analytic tangent in the
@@ -122,6 +131,7 @@ class PathFollower(FollowerEngine):
         angle_offset: float = 0.0,
         lateral_offset: float = 0.0,
         snap: bool = False,
+        frames: Literal["auto", "general"] = "auto",
         markers: dict[str, Marker] | None = None,
         on_complete: Callable[[], Any] | None = None,
         on_loop: Callable[[], Any] | None = None,
@@ -150,7 +160,9 @@ class PathFollower(FollowerEngine):
             on_loop=check_callback("on_loop", on_loop),
             on_marker=check_callback("on_marker", on_marker),
         )
-        self._eval = scalar_evaluator(path)  # the path's unchecked scalar pieces, or None
+        self._general = choice("frames", frames, FRAMES) == "general"
+        # the path's unchecked scalar pieces, or None (the public calls)
+        self._eval = None if self._general else scalar_evaluator(path)
         self._plain = self._eval is not None and self._ease is None  # _plain_frame applies
         self._quick = self._plain and not self._plan.wanted  # ... and no events to look for
         self._look_on = self._lateral != 0.0 or self._rotate
@@ -246,6 +258,32 @@ class PathFollower(FollowerEngine):
         if not self._has_target:
             return ()
         return (self._attr, "angle") if self._rotate else (self._attr,)
+
+    @property
+    def frame_path(self) -> Literal["lean", "general"]:
+        """The per-frame path the next plain frame (running forwards, inside the run, its
+        target alive) takes: ``"lean"`` once a general frame has left the follower started,
+        playing forwards and not done; ``"general"`` before the first frame, after a control
+        (``pause``, ``reverse``, a seek, a speed or time-scale change: until the next frame,
+        which goes the general way), once done or killed, and always with
+        ``frames="general"``. Other frames (the end, a gone target) take the general path.
+
+        >>> from tweenlib.curves import LinearBezier
+        >>> f = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0)
+        >>> f.frame_path
+        'general'
+        >>> leftover = f.update(0.5)
+        >>> f.frame_path
+        'lean'
+        >>> f.pause()
+        >>> f.frame_path
+        'general'
+        >>> g = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0, frames="general")
+        >>> leftover = g.update(0.5)
+        >>> g.frame_path
+        'general'
+        """
+        return "lean" if self._lean else "general"
 
     @property
     def leg_time(self) -> float:
