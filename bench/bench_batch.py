@@ -31,7 +31,7 @@ import pytweening
 from bench._harness import interleaved, ns, per_call, ratio, table, us
 from tweenlib import easing
 from tweenlib.batch import Driven, TweenBatch
-from tweenlib.easing._core import kernel
+from tweenlib.easing import kernel
 from tweenlib.tween import Tween, Tweener
 
 N = 100_000
