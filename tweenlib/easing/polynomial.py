@@ -8,7 +8,8 @@ Penner's polynomial family (R. Penner, *Programming Macromedia Flash MX*, 2002, 
 * ``out_in(t) = (1 − p(1 − 2t))/2`` below ½ and ``(1 + p(2t − 1))/2`` from ½ on.
 
 Each family is one definition: the source of ``in`` (:data:`MONOMIALS`), from which the other
-three are derived by those identities (:mod:`tweenlib.easing._define`). Powers are written as
+three are derived by those identities (:mod:`tweenlib.easing._define`), except where a
+family's ``out`` has a cheaper form of its own (:data:`OUT_SOURCES`). Powers are written as
 products (``t * t * t``), which is both faster than ``**`` and exact at 0, ½ and 1; the array
 formulas are the same polynomials on whole arrays, and the hand-written kernels
 (``_k_*``, below) evaluate them in place, operation for operation.
@@ -65,6 +66,13 @@ MONOMIALS = {
     "quint": (5, "tt = t * t\nreturn t * tt * tt"),
 }
 
+#: A family's ``out`` in a form of its own, where it costs fewer operations than ``in``
+#: reflected: Penner's own ``easeOutQuad``, ``−t(t − 2)``, written ``t(2 − t)``. It is
+#: ``1 − (1 − t)²`` rearranged (two operations to three, so a faster call: bench/README.md)
+#: and more accurate near 0, where ``1 − t`` drops the low bits of ``t`` (at ``t = 1e-10``
+#: the reflection is off by 1e-6 of the value, this form by one rounding).
+OUT_SOURCES = {"quad": "return t * (2.0 - t)"}
+
 _POWER = {2: "²", 3: "³", 4: "⁴", 5: "⁵"}
 _ADJECTIVE = {"quad": "Quadratic", "cubic": "Cubic", "quart": "Quartic", "quint": "Quintic"}
 #: Each doc's example: (t, value) for in, out, in_out, out_in.
@@ -76,16 +84,20 @@ _EXAMPLES = {
 }
 
 
+_OUT_FORM = {"quad": ", evaluated as ``t(2 − t)``"}
+
+
 def _docs(family: str, n: int) -> tuple[str, str, str, str]:
     p, adj, (in_out_q, out_in_q) = _POWER[n], _ADJECTIVE[family], _EXAMPLES[family]
     half = 0.5**n
+    form = _OUT_FORM.get(family, "")
     return (
         f"""{adj} ease-in: ``t{p}``.
 
     >>> in_{family}(0.5)
     {half!r}
     """,
-        f"""{adj} ease-out: ``1 − (1 − t){p}`` (``in_{family}`` reflected).
+        f"""{adj} ease-out: ``1 − (1 − t){p}`` (``in_{family}`` reflected{form}).
 
     >>> out_{family}(0.5)
     {1.0 - half!r}
@@ -125,9 +137,13 @@ def _family(family: str) -> tuple[Easing, Easing, Easing, Easing]:
     d_in, d_out, d_in_out, d_out_in = _docs(family, n)
     b_in = _monomial(n)
     scope = globals()
+    own_out = OUT_SOURCES.get(family)
     return (
         define(f"in_{family}", d_in, src, scope, array=b_in, kernel=_k_in(n)),
-        define(
+        # its own out form compiles its array formula and in-place kernel from that source
+        define(f"out_{family}", d_out, own_out, scope)
+        if own_out is not None
+        else define(
             f"out_{family}",
             d_out,
             reflect(src),
