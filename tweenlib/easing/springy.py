@@ -12,8 +12,9 @@ Formulas from R. Penner, *Programming Macromedia Flash MX* (2002), ch. 7 (his
   Penner's special cases ``f(0) = 0``, ``f(1) = 1``. The halves use ``1.5·p`` (Penner's
   easeInOutElastic default ``p = 0.3·1.5``);
 * bounce: ``out`` is four parabola arcs ``7.5625·(t − cᵢ)² + dᵢ`` with Penner's 7.5625 = 2.75²,
-  evaluated as ``(2.75t − 2.75cᵢ)² + dᵢ``: every constant is then a short binary fraction
-  (1.5, 2.25, 2.625; 0.75, 0.9375, 0.984375) and ``out(1) = 0.125² + 0.984375 = 1`` exactly.
+  the first (``c₁ = 0``, ``d₁ = 0``) evaluated as ``7.5625·t·t`` and the others as
+  ``(2.75t − 2.75cᵢ)² + dᵢ``: every constant is then a short binary fraction (1.5, 2.25,
+  2.625; 0.75, 0.9375, 0.984375) and ``out(1) = 0.125² + 0.984375 = 1`` exactly.
   ``in(t) = 1 − out(1 − t)``.
 
 Each family is one definition (:mod:`tweenlib.easing._define`): back's and elastic's
@@ -257,7 +258,7 @@ def _b_out_bounce(t: FloatArray) -> FloatArray:
     scalar path. Measured faster than ``np.select`` (3x) and than an arc-index look-up.
     """
     x = 2.75 * t
-    out = x * x
+    out = 7.5625 * t * t
     for shift, lift in _ARCS:
         r = x - shift
         r *= r
@@ -281,11 +282,13 @@ def _bounce_chain(*, checked: bool) -> str:
     :func:`_first_reaching`, so each branch is the one ``x = 2.75·t`` picks).
 
     ``checked`` folds the range test in: ``t > 0`` on the first arc, ``t < 1`` on the last
-    (NaN fails every test), which costs less than a separate test.
+    (NaN fails every test), which costs less than a separate test. An arc rebinds ``t`` to
+    its ``x − 2.75cᵢ`` rather than naming a new local: measured fewer CPython 3.11
+    instructions per call (a frame slot fewer), and ``t`` is not read again on that branch.
     """
     arcs = [f"if t < {_first_reaching(1.0)!r}:"]
-    arcs += ["    if t > 0.0:", "        x = 2.75 * t", "        return x * x"] if checked else [
-        "    x = 2.75 * t", "    return x * x"]  # fmt: skip
+    arcs += ["    if t > 0.0:", "        return 7.5625 * t * t"] if checked else [
+        "    return 7.5625 * t * t"]  # fmt: skip
     for i, (_join, shift, lift) in enumerate(ARCS):
         last = i == len(ARCS) - 1
         if last and not checked:
@@ -294,7 +297,7 @@ def _bounce_chain(*, checked: bool) -> str:
             upper = ARCS[i + 1][0] if not last else None
             test = f"t < {_first_reaching(upper)!r}" if upper is not None else "t < 1.0"
             arcs += [f"elif {test}:"]
-        arcs += [f"    x = 2.75 * t - {shift!r}", f"    return x * x + {lift!r}"]
+        arcs += [f"    t = 2.75 * t - {shift!r}", f"    return t * t + {lift!r}"]
     return "\n".join(arcs)
 
 
@@ -304,9 +307,11 @@ _IN_BOUNCE_SOURCE = reflect(BOUNCE_SOURCE)
 _b_in_bounce = reflect_batch(_b_out_bounce)
 
 
-def _k_bounce_into(x: FloatArray, out: FloatArray) -> None:
-    """The lower envelope of :func:`_b_out_bounce` at ``x = 2.75·t`` (``x`` is overwritten)."""
-    np.multiply(x, x, out=out)
+def _k_bounce_into(u: FloatArray, out: FloatArray) -> None:
+    """The lower envelope of :func:`_b_out_bounce` at ``u`` (``u`` is not ``out``)."""
+    np.multiply(u, 7.5625, out=out)
+    out *= u
+    x = np.multiply(u, 2.75)
     r = np.empty_like(x)
     for shift, lift in _ARCS:
         np.subtract(x, shift, out=r)
@@ -316,13 +321,11 @@ def _k_bounce_into(x: FloatArray, out: FloatArray) -> None:
 
 
 def _k_out_bounce(t: FloatArray, out: FloatArray) -> None:
-    _k_bounce_into(np.multiply(t, 2.75), out)
+    _k_bounce_into(t, out)
 
 
 def _k_in_bounce(t: FloatArray, out: FloatArray) -> None:
-    x = np.subtract(1.0, t)
-    x *= 2.75
-    _k_bounce_into(x, out)
+    _k_bounce_into(np.subtract(1.0, t), out)
     np.subtract(1.0, out, out=out)
 
 
