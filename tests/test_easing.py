@@ -204,6 +204,31 @@ def test_monotone_families_never_go_back(a: float, b: float) -> None:
         assert -1e-15 <= f(lo) <= 1.0 + 1e-15, name
 
 
+def test_out_quad_is_one_rounding_from_exact_even_near_zero() -> None:
+    """out_quad is Penner's t(2 − t): within 2.3e-16 of the exact value, relatively, where the
+    reflection 1 − (1 − t)² would lose the low bits of t (1e-6 of the value at t = 1e-10);
+    never above 1, on both paths."""
+    rng = np.random.default_rng(5)
+    ts = [*(rng.random(300) ** 8).tolist(), 1e-10, 1e-300, 5e-324, 1 - 2**-53, 1 - 3 * 2**-53]
+    for t in ts:
+        exact = Fraction(t) * (2 - Fraction(t))
+        assert abs(Fraction(easing.out_quad(t)) - exact) <= exact * Fraction(2.3e-16), t
+    near_one = 1.0 - np.arange(1, 2000) * 2.0**-53
+    assert easing.out_quad(near_one).max() <= 1.0
+    assert max(easing.out_quad(float(t)) for t in near_one) <= 1.0
+
+
+@pytest.mark.parametrize("name", [f"{v}_bounce" for v in ("in", "out", "in_out", "out_in")])
+def test_bounce_array_path_gives_the_scalar_bits(name: str) -> None:
+    """The branch-free array form (each arc read from the exponent of 3 − 2.75t) computes
+    what the scalar chain computes, to the bit, also on both sides of every join."""
+    f = fn(name)
+    joins = np.array([0.0, 1 / 2.75, 2 / 2.75, 2.5 / 2.75, 0.5, 1.0, 5e-324, 1e-300])
+    near = np.concatenate([joins, np.nextafter(joins, 0.0), np.nextafter(joins, 1.0)])
+    t = np.concatenate([near, np.random.default_rng(8).random(3000)])
+    assert np.array_equal(f(t), [f(v) for v in t.tolist()])
+
+
 def test_bounce_lands_on_one_at_each_arc_join() -> None:
     """Penner's arcs touch 1 at t = 1/2.75, 2/2.75, 2.5/2.75 from both sides, and end on 1."""
     for k in (1.0, 2.0, 2.5):

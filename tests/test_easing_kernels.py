@@ -79,6 +79,31 @@ def test_sine_series_is_odd_and_matches_math_sin_densely() -> None:
     assert out[0] == -0.5 and out[-1] == 0.5 and out[10000] == 0.0
 
 
+def test_reduced_sine_matches_math_sin_on_any_argument() -> None:
+    """sin_reduced (Cody–Waite reduction by π, then the series) within 4e-16 of math.sin on a
+    dense grid of [−64, 64] and on elastic's own arguments, odd exactly, in place as well."""
+    from tweenlib.easing._series import sin_reduced
+    from tweenlib.easing.springy import SIG, W
+
+    x = np.concatenate([np.linspace(-64.0, 64.0, 200_001), (UNIT - SIG) * W])
+    got = sin_reduced(x)
+    assert np.abs(got - [math.sin(v) for v in x.tolist()]).max() <= 4e-16
+    assert np.array_equal(sin_reduced(-x), -got)
+    same = x.copy()
+    assert sin_reduced(same, out=same) is same and np.array_equal(same, got)
+
+
+def test_reduced_sine_falls_back_to_np_sin_out_of_its_range() -> None:
+    """Beyond |k| < 2²⁰ (k·P1 no longer exact), ±inf or NaN: np.sin's values, whole call."""
+    from tweenlib.easing._series import sin_reduced
+
+    x = np.array([0.5, 4e6, -1e300, np.inf, np.nan])
+    with np.errstate(invalid="ignore"):
+        got, want = sin_reduced(x), np.sin(x)
+    assert np.array_equal(got, want, equal_nan=True)
+    assert sin_reduced(np.array([])).shape == (0,)
+
+
 @pytest.mark.parametrize("ease", FACTORY, ids=repr)
 def test_factory_and_css_kernels_equal_public(ease: object) -> None:
     """Factory easings, cubic_bezier and steps get a kernel from their batch formula."""

@@ -18,7 +18,8 @@ UNIT = np.concatenate([EDGES, np.random.default_rng(5).random(3000)])
 
 #: The array formula of each built-in whose public array path is its kernel.
 FORMULAS = {name: d.array for name, d in DEFINITIONS.items() if d.direct}
-SERIES = {"in_sine", "out_sine", "in_out_sine"}  # the series sine instead of np.sin
+#: The series sine instead of np.sin: the sine easings' own kernels and the in-place ones.
+SERIES = {"in_sine", "out_sine", "in_out_sine", "in_elastic", "out_elastic"}
 
 
 def test_the_direct_kernels_are_the_hand_written_and_in_place_ones() -> None:

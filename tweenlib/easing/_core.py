@@ -390,8 +390,9 @@ def validated(t: Any, fast: Scalar, batch: Batch) -> Any:
 # in [0, 1] (its own clipped loop fraction): the checks of the public path (two reductions,
 # a dust clip) and its fresh output cost more than a cheap formula on 10^4 elements. A kernel
 # skips them and writes into the caller's buffer. It computes what the array formula
-# computes, bit for bit, except the series sines (smooth.py, _series.py: within 4e-16 of
-# np.sin, exact ends); tests/test_easing_kernels.py checks all. A hand-written kernel is
+# computes, bit for bit, except the series sines (the sine easings' kernels in smooth.py and
+# the sine of the in-place kernels, elastic's: _series.py, within 4e-16 of np.sin, exact
+# ends); tests/test_easing_kernels.py checks all. A hand-written kernel is
 # also the public array path, after the checks (on_array).
 
 

@@ -12,9 +12,11 @@ one source into every form the library needs:
   ``pin=True`` puts the exact ends back where a formula only approaches them;
 * the **unchecked kernel** of the batch engines: the array formula compiled to run in place
   (:mod:`tweenlib.easing._inplace`: the same operations into reused buffers, so the same
-  bits), or :func:`~tweenlib.easing._core.from_batch` of the array formula where that does
-  not apply, unless the definition brings a hand-written one (kept only where ``bench/`` shows
-  the win). An in-place or hand-written kernel is also the public array path.
+  bits, except ``sin``, taken there by :func:`~tweenlib.easing._series.sin_reduced`, within
+  4e-16 of ``np.sin`` and several times faster: :data:`KERNEL_NAMES`), or
+  :func:`~tweenlib.easing._core.from_batch` of the array formula where that does not apply,
+  unless the definition brings a hand-written one (kept only where ``bench/`` shows the win).
+  An in-place or hand-written kernel is also the public array path.
 
 The families derive their variants from one body by Penner's identities, transforming the
 source (:func:`reflect`, :func:`halves`, :func:`mirrored`): ``out(t) = 1 − in(1 − t)``,
@@ -56,6 +58,7 @@ from tweenlib.easing._core import (
     pin_ends,
 )
 from tweenlib.easing._inplace import NotInPlaceError, inplace_kernel
+from tweenlib.easing._series import sin_reduced
 
 __all__ = [
     "ARRAY_NAMES",
@@ -76,6 +79,9 @@ SQUARE = "tt = t * t\n"
 #: The functions a formula may call, bound for floats and for arrays.
 SCALAR_NAMES: dict[str, object] = {"sin": math.sin, "sqrt": math.sqrt}
 ARRAY_NAMES: dict[str, object] = {"sin": np.sin, "sqrt": np.sqrt, "exp2": np.exp2}
+#: The same for the in-place kernels, whose sine is the reduced polynomial (within 4e-16 of
+#: ``np.sin``, several times faster: :mod:`tweenlib.easing._series`).
+KERNEL_NAMES: dict[str, object] = {**ARRAY_NAMES, "sin": sin_reduced}
 
 
 def define(
@@ -124,7 +130,7 @@ def define(
     if kernel is None and array is None and halves_of is None and not checked:
         with suppress(NotInPlaceError):  # the public array path as well as the kernel
             kernel = inplace_kernel(
-                _array_body(source), {**scope, **ARRAY_NAMES}, frozenset(ARRAY_NAMES), pin=pin
+                _array_body(source), {**scope, **KERNEL_NAMES}, frozenset(KERNEL_NAMES), pin=pin
             )
     run = kernel if kernel is not None else from_batch(batch)
     # Compiled into the module's own namespace (so doctest and inspect see a function of that

@@ -6,9 +6,10 @@ the same operations, in the same order and on the same operands, as numpy calls 
 into buffers they reuse: an operation whose operand is a temporary no one reads again writes
 over it (``np.sin(b, out=b)``) and the last one writes straight into the caller's ``out``.
 Each element therefore sees the same ufuncs on the same values: the bits are the formula's
-(tests/test_easing_kernels.py). Measured 1.1-1.3x faster than the formula on 10⁵ values
-(out_elastic 1.3x, in_expo, in_back 1.15x, out_circ 1.1x), both evaluated
-:data:`~tweenlib.easing._core.BLOCK` elements at a time.
+(tests/test_easing_kernels.py), except where the caller binds a name to another function
+(:mod:`tweenlib.easing._define` binds ``sin`` to the reduced series sine). Measured 1.1-1.3x
+faster than the formula on 10⁵ values (out_elastic 1.3x with ``np.sin``, in_expo, in_back
+1.15x, out_circ 1.1x), both evaluated :data:`~tweenlib.easing._core.BLOCK` elements at a time.
 
 Sub-expressions without ``t`` (``-A``, ``2.0 * PI``) stay Python arithmetic, as in the formula.
 A formula this does not know (a comparison, a power other than ``2.0 ** x``) is refused with

@@ -12,9 +12,8 @@ Formulas from R. Penner, *Programming Macromedia Flash MX* (2002), ch. 7 (his
   Penner's special cases ``f(0) = 0``, ``f(1) = 1``. The halves use ``1.5·p`` (Penner's
   easeInOutElastic default ``p = 0.3·1.5``);
 * bounce: ``out`` is four parabola arcs ``7.5625·(t − cᵢ)² + dᵢ`` with Penner's 7.5625 = 2.75²,
-  the first (``c₁ = 0``, ``d₁ = 0``) evaluated as ``7.5625·t·t`` and the others as
-  ``(2.75t − 2.75cᵢ)² + dᵢ``: every constant is then a short binary fraction (1.5, 2.25,
-  2.625; 0.75, 0.9375, 0.984375) and ``out(1) = 0.125² + 0.984375 = 1`` exactly.
+  evaluated as ``(2.75t − 2.75cᵢ)² + dᵢ``: every constant is then a short binary fraction
+  (1.5, 2.25, 2.625; 0.75, 0.9375, 0.984375) and ``out(1) = 0.125² + 0.984375 = 1`` exactly.
   ``in(t) = 1 − out(1 − t)``.
 
 Each family is one definition (:mod:`tweenlib.easing._define`): back's and elastic's
@@ -246,24 +245,51 @@ def elastic(amplitude: float = AMPLITUDE, period: float = PERIOD) -> Family:
 #: Arcs 2-4 of the out-bounce in x = 2.75·t: (x − shift)² + lift (arc 1 is x²), each from
 #: its join with the one before (x = 1, 2, 2.5): the one definition of bounce.
 ARCS = ((1.0, 1.5, 0.75), (2.0, 2.25, 0.9375), (2.5, 2.625, 0.984375))
-_ARCS = tuple((shift, lift) for _join, shift, lift in ARCS)
+#: Penner's arcs halve: arc i (arc 1 included, as shift 0 and lift 0) has half-width
+#: ``h = 2⁻ⁱ⁺¹``, spans ``[3 − 4h, 3 − 2h)`` in x, peaks at ``shift = 3 − 3h`` and lifts by
+#: ``1 − h²`` (so it touches 1 at both ends; arc 1's left end, −1, is outside [0, 1]). The
+#: array form reads ``h`` from the exponent of ``3 − x`` (:func:`_bounce_into`), which is why
+#: this law is checked here, on the table.
+_FIRST_ARC = (-1.0, 0.0, 0.0)
+if any(
+    (join, shift, lift) != (3.0 - 4.0 * h, 3.0 - 3.0 * h, 1.0 - h * h)
+    for h, (join, shift, lift) in zip((1.0, 0.5, 0.25, 0.125), (_FIRST_ARC, *ARCS), strict=True)
+):  # pragma: no cover (a guard on the constants above)
+    raise AssertionError("bounce's arcs no longer halve: _bounce_into needs another form")
+
+#: The exponent bits of a float64: ``bits & mask`` is the largest power of two ``≤ |v|``.
+_EXPONENT = np.int64(0x7FF0000000000000)
+
+
+def _bounce_into(u: FloatArray, out: FloatArray) -> None:
+    """``out = out_bounce(u)`` on an array in [0, 1], with no branch: each element's arc read
+    from the exponent of ``w = 3 − x`` (``u`` is not ``out``).
+
+    With ``x = 2.75·u``, arc i holds ``w`` in ``(2h, 4h]`` (the ARCS law above), so the power
+    of two ``E ≤ w`` is ``2h`` (at a join, where the arcs meet at exactly 1, ``E`` picks the
+    arc before the one the scalar chain picks: the same 1). ``shift = 3 − 1.5E`` and
+    ``lift = 1 − E²/4`` are then exact, and ``(x − shift)² + lift`` is the scalar path's
+    ``t * t + lift`` after ``t = 2.75 * t − shift``, operation for operation: the same bits.
+    ``w`` rounds only on arc 1 (``x < 1``), never out of ``[2, 3]``. Eleven passes, against
+    fourteen for the lower envelope of the four parabolas that this replaces.
+    """
+    x = np.multiply(u, 2.75)
+    e = np.subtract(3.0, x)
+    np.bitwise_and(e.view(np.int64), _EXPONENT, out=e.view(np.int64))  # E
+    np.multiply(e, e, out=out)
+    out *= -0.25
+    out += 1.0  # lift = 1 − E²/4
+    e *= -1.5
+    e += 3.0  # shift = 3 − 1.5E
+    x -= e
+    x *= x
+    out += x
 
 
 def _b_out_bounce(t: FloatArray) -> FloatArray:
-    """The four arcs on an array, with no branch and no arc index: their lower envelope.
-
-    The arcs are parabolas of equal curvature, so any two cross exactly once, and neighbours
-    cross exactly at the joins (where both are 1): on each arc's interval its own parabola is
-    the lowest. ``min`` of the four therefore is the bounce; each value is computed as on the
-    scalar path. Measured faster than ``np.select`` (3x) and than an arc-index look-up.
-    """
-    x = 2.75 * t
-    out = 7.5625 * t * t
-    for shift, lift in _ARCS:
-        r = x - shift
-        r *= r
-        r += lift
-        np.minimum(out, r, out=out)
+    """The four arcs on an array (:func:`_bounce_into`)."""
+    out = np.empty_like(t)
+    _bounce_into(t, out)
     return out
 
 
@@ -283,12 +309,12 @@ def _bounce_chain(*, checked: bool) -> str:
 
     ``checked`` folds the range test in: ``t > 0`` on the first arc, ``t < 1`` on the last
     (NaN fails every test), which costs less than a separate test. An arc rebinds ``t`` to
-    its ``x − 2.75cᵢ`` rather than naming a new local: measured fewer CPython 3.11
+    its ``x`` or ``x − shift`` rather than naming a new local: measured fewer CPython 3.11
     instructions per call (a frame slot fewer), and ``t`` is not read again on that branch.
     """
     arcs = [f"if t < {_first_reaching(1.0)!r}:"]
-    arcs += ["    if t > 0.0:", "        return 7.5625 * t * t"] if checked else [
-        "    return 7.5625 * t * t"]  # fmt: skip
+    arcs += ["    if t > 0.0:", "        t = 2.75 * t", "        return t * t"] if checked else [
+        "    t = 2.75 * t", "    return t * t"]  # fmt: skip
     for i, (_join, shift, lift) in enumerate(ARCS):
         last = i == len(ARCS) - 1
         if last and not checked:
@@ -307,25 +333,8 @@ _IN_BOUNCE_SOURCE = reflect(BOUNCE_SOURCE)
 _b_in_bounce = reflect_batch(_b_out_bounce)
 
 
-def _k_bounce_into(u: FloatArray, out: FloatArray) -> None:
-    """The lower envelope of :func:`_b_out_bounce` at ``u`` (``u`` is not ``out``)."""
-    np.multiply(u, 7.5625, out=out)
-    out *= u
-    x = np.multiply(u, 2.75)
-    r = np.empty_like(x)
-    for shift, lift in _ARCS:
-        np.subtract(x, shift, out=r)
-        r *= r
-        r += lift
-        np.minimum(out, r, out=out)
-
-
-def _k_out_bounce(t: FloatArray, out: FloatArray) -> None:
-    _k_bounce_into(t, out)
-
-
 def _k_in_bounce(t: FloatArray, out: FloatArray) -> None:
-    _k_bounce_into(np.subtract(1.0, t), out)
+    _bounce_into(np.subtract(1.0, t), out)
     np.subtract(1.0, out, out=out)
 
 
@@ -340,7 +349,7 @@ out_bounce = define(
     globals(),
     checked=True,
     array=_b_out_bounce,
-    kernel=_k_out_bounce,
+    kernel=_bounce_into,
 )
 in_bounce = define(
     "in_bounce",
