@@ -130,6 +130,17 @@ def side_by_side(
     return out
 
 
+def _bounce_comparisons(checked: bool) -> float:
+    """Comparisons per call of Penner's bounce chain on :data:`TS`: pytweening's (none for the
+    range) or ours (``t > 0`` on the first arc, ``t < 1`` on the last)."""
+    joins = (1.0 / 2.75, 2.0 / 2.75, 2.5 / 2.75)
+    total = 0
+    for t in TS:
+        arc = sum(t >= j for j in joins)  # 0 … 3
+        total += min(arc + 1, 3) if not checked else arc + 1 + (arc == 0)
+    return total / len(TS)
+
+
 def _scalar_rows() -> tuple[list[list[str]], dict[str, float]]:
     rows, ratios = [], {}
     for ours, theirs in SCALAR_PAIRS:
@@ -279,13 +290,20 @@ def run() -> str:
         + ("**met**" if not missed else f"**missed** for {', '.join(missed)}")
         + f" (worst {max(ratios.values()):.2f}). Ours also checks the range and NaN/inf of"
         " every `t`; pytweening checks nothing. That test is two float comparisons, four"
-        " bytecodes of CPython 3.11 (`0.0 < t < 1.0` chained is more), or one where the"
-        " formula squares `t` first (`t·t < t` holds exactly for 0 < t < 1: in_quart,"
-        " in_quint, in_back); the fast path is otherwise the formula alone (its constants as"
-        " literals, no call). Where pytweening's formula is as short as ours (`linear` is"
-        " `return n`; `easeOutQuad` `-n * (n - 2)`, three operations to our three;"
-        " `easeInBack` four to our five; `easeOutBounce` the same arcs) the test is the"
-        " difference. `linear` also returns `+t`, so a 0-d array comes back a float.",
+        " bytecodes of CPython 3.11 (`0.0 < t < 1.0` chained is more; `type(t) is float` or"
+        " `t.__class__ is float` cost more than both comparisons), or one where the formula"
+        " squares `t` first (`t·t < t` holds exactly for 0 < t < 1: in_quart, in_quint,"
+        " in_back); the fast path is otherwise the formula alone (its constants as literals,"
+        " no call). `out_quad` is Penner's own `t·(2 − t)`, two operations to pytweening's"
+        " three. Where pytweening's formula is as short as ours the test is the difference:"
+        " `linear` is `return n` (ours: the two comparisons and `+t`, so a 0-d array comes"
+        " back a float; counted once with valgrind's cachegrind: 203 more machine instructions per"
+        " call than pytweening's, 40 of them the `+t`), and `easeOutBounce` has the same arcs in"
+        f" many operations but {_bounce_comparisons(False):.2f} comparisons per call on these"
+        f" points to our {_bounce_comparisons(True):.2f}: a negative `t` falls in the first"
+        " arc's test and a `t ≥ 1` in the last one's, so ours adds `t > 0` and `t < 1` there."
+        " The sine, circ and elastic fast paths also test `t.__class__ is float` (`math`"
+        " would turn a one-element array into a float on numpy < 2.3).",
         "",
         "Each ratio is taken within one of 15 interleaved rounds (ours, pytweening and the floor"
         " timed back to back); the median and quartiles over the rounds show how much the shared"
@@ -316,9 +334,11 @@ def run() -> str:
         + ("gives `math.sin`'s bits" if same_bits else "differs from `math.sin`")
         + " here, so numpy calls the C library per element (no vectorised float64 sine)."
         f" 30× on out_elastic means {elastic_budget:.3g} ns per element in all, less than its"
-        " `np.sin` alone: out of reach while the array path keeps `np.sin`'s bits (the scalar"
-        " path's). in_sine, out_sine and in_out_sine take a polynomial sine instead"
-        " (within 2.3e-16 of `math.sin`, exact ends: `tweenlib/easing/_series.py`).",
+        " `np.sin` alone, so the array paths do not call it: in_sine, out_sine and"
+        " in_out_sine take a polynomial sine (within 2.3e-16 of `math.sin`, exact ends), and"
+        " in_elastic and out_elastic the same polynomial after a Cody–Waite reduction by π"
+        " (within 4e-16 of `math.sin`: `tweenlib/easing/_series.py`). out_bounce reads each"
+        " element's arc from the exponent of `3 − 2.75t` (no branch, the scalar path's bits).",
         "",
         "Not the same numbers: pytweening's `easeOutBounce` uses 2.65/2.75 in its last arc"
         " (Penner: 2.625/2.75) and ends at 0.994375 instead of 1; its `easeInOutElastic` uses"
