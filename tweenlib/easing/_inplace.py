@@ -9,7 +9,8 @@ Each element therefore sees the same ufuncs on the same values: the bits are the
 (tests/test_easing_kernels.py), except where the caller binds a name to another function
 (:mod:`tweenlib.easing._define` binds ``sin`` to the reduced series sine). Measured 1.1-1.3x
 faster than the formula on 10⁵ values (out_elastic 1.3x with ``np.sin``, in_expo, in_back
-1.15x, out_circ 1.1x), both evaluated :data:`~tweenlib.easing._core.BLOCK` elements at a time.
+1.15x, out_circ 1.1x), both evaluated in :func:`~tweenlib.easing._core.spans` of about
+:data:`~tweenlib.easing._core.BLOCK` elements.
 
 Sub-expressions without ``t`` (``-A``, ``2.0 * PI``) stay Python arithmetic, as in the formula.
 A formula this does not know (a comparison, a power other than ``2.0 ** x``) is refused with
@@ -24,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tweenlib.easing._core import BLOCK, FloatArray, Kernel, pin_ends
+from tweenlib.easing._core import FloatArray, Kernel, pin_ends, spans
 
 __all__ = ["NotInPlaceError", "inplace_kernel"]
 
@@ -61,11 +62,11 @@ def inplace_kernel(
     block = scope["block"]
 
     def run(t: FloatArray, out: FloatArray) -> None:
-        for start in range(0, t.size, BLOCK):  # blocks keep the buffers in cache
-            part = out[start : start + BLOCK]
-            block(t[start : start + BLOCK], part)
+        for cut in spans(t.size):  # blocks keep the buffers in cache
+            part = out[cut]
+            block(t[cut], part)
             if pin:
-                pin_ends(t[start : start + BLOCK], part)
+                pin_ends(t[cut], part)
 
     return run
 
