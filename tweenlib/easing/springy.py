@@ -3,9 +3,11 @@
 Formulas from R. Penner, *Programming Macromedia Flash MX* (2002), ch. 7 (his
 ``easeInBack``, ``easeOutElastic``, ``easeOutBounce`` ...), with the same default constants:
 
-* back, overshoot ``s`` (1.70158, a 10 % overshoot): ``in(t) = t²((s + 1)t − s)``, written
-  ``t²(t + s(t − 1))`` so ``in(1) = 1`` exactly; ``out(t) = 1 + u²(u + s·t)`` with ``u = t − 1``
-  (= ``1 − in(1 − t)``). The in-out/out-in halves use ``s·1.525`` as Penner's easeInOutBack;
+* back, overshoot ``s`` (1.70158, a 10 % overshoot): ``in(t) = t²((s + 1)t − s)``, as Penner
+  writes it (four operations: a faster call than ``t²(t + s(t − 1))``, bench/README.md), its
+  array forms pinned to ``in(1) = 1``, which ``fl(s + 1) − s`` misses by an ulp for Penner's
+  ``s``; ``out(t) = 1 + u²(u + s·t)`` with ``u = t − 1`` (= ``1 − in(1 − t)``, exact at both
+  ends). The in-out/out-in halves use ``s·1.525`` as Penner's easeInOutBack;
 * elastic, amplitude ``a ≥ 1`` and period ``p``:
   ``in(t) = −a·2^(10(t − 1))·sin((t − 1 − σ)·2π/p)``,
   ``out(t) = a·2^(−10t)·sin((t − σ)·2π/p) + 1`` with ``σ = p/(2π)·asin(1/a)``; the ends are
@@ -89,9 +91,10 @@ OVERSHOOT = 1.70158
 HALF_OVERSHOOT_FACTOR = 1.525
 S, S2 = OVERSHOOT, OVERSHOOT * HALF_OVERSHOOT_FACTOR
 
-#: ``in`` and ``out`` of back with overshoot ``S`` (``u = t − 1``; ``in(1) = 1`` exactly).
+#: ``in`` and ``out`` of back with overshoot ``S`` (``u = t − 1``); ``S + 1.0`` is folded into
+#: one constant when the fast path is compiled.
 BACK_SOURCES = (
-    "tt = t * t\nreturn tt * (t + S * (t - 1.0))",
+    "tt = t * t\nreturn tt * ((S + 1.0) * t - S)",
     "u = t - 1.0\nreturn 1.0 + u * u * (u + S * t)",
 )
 _BACK_HALVES = (BACK_SOURCES[0].replace("S", "S2"), BACK_SOURCES[1].replace("S", "S2"))
@@ -106,6 +109,7 @@ in_back = define(
     """,
     BACK_SOURCES[0],
     globals(),
+    pin=True,
 )
 out_back = define(
     "out_back",
@@ -132,8 +136,8 @@ in_out_back, out_in_back = _compose(
     (0.59968184375, 0.5)
     """,
     ),
-    array_formula(_BACK_HALVES[0], globals()),
-    array_formula(_BACK_HALVES[1], globals()),
+    array_formula(_BACK_HALVES[0], globals(), pin=True),
+    array_formula(_BACK_HALVES[1], globals(), pin=True),
 )
 
 
@@ -150,7 +154,7 @@ def back(overshoot: float = OVERSHOOT) -> Family:
     """
     s = non_negative("overshoot", overshoot)
     return _factory_family(
-        f"back({s!r})", BACK_SOURCES, {"S": s}, {"S": s * HALF_OVERSHOOT_FACTOR}
+        f"back({s!r})", BACK_SOURCES, {"S": s}, {"S": s * HALF_OVERSHOOT_FACTOR}, pin=True
     )
 
 
