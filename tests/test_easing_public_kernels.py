@@ -23,8 +23,9 @@ SERIES = {"in_sine", "out_sine", "in_out_sine", "in_elastic", "out_elastic"}
 
 
 def test_the_direct_kernels_are_the_hand_written_and_in_place_ones() -> None:
-    """Hand-written: polynomials, linear, sine in/out/in_out, bounce in/out; compiled in place
-    from their source: back, expo, circ and elastic in/out; not the wrappers."""
+    """Hand-written: polynomials (but out_quad), linear, sine in/out/in_out, bounce in/out;
+    compiled in place from their source: out_quad, back, expo, circ and elastic in/out; not
+    the wrappers."""
     want = {"linear", "in_sine", "out_sine", "in_out_sine", "in_bounce", "out_bounce"}
     want |= {f"{v}_{f}" for f in ("back", "expo", "circ", "elastic") for v in ("in", "out")}
     want |= {f"{v}_{f}" for f in ("quad", "cubic", "quart", "quint")
