@@ -30,7 +30,8 @@ Manual for the Elementary Functions*, 1980, ch. 8): ``k = rint(x/π)``, ``r = x 
 ``r`` (the polynomial is odd exactly). ``P2 = fl(π − P1)`` leaves ``|k|·3e-26`` of ``π``
 unaccounted, so ``r`` is within one rounding (``ulp(r)/2 ≤ 1.2e-16``) of ``x − kπ``, and the
 sine within 3.5e-16 of ``math.sin`` (the tests check 4e-16 on a dense grid of ``[−64, 64]``).
-Eleven passes, against about 17 ns an element for ``np.sin`` on such arguments.
+Thirteen passes before the polynomial (two of them the range check's reductions), against
+about 17 ns an element for ``np.sin`` on such arguments.
 """
 
 from __future__ import annotations
