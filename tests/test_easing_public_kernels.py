@@ -18,12 +18,14 @@ UNIT = np.concatenate([EDGES, np.random.default_rng(5).random(3000)])
 
 #: The array formula of each built-in whose public array path is its kernel.
 FORMULAS = {name: d.array for name, d in DEFINITIONS.items() if d.direct}
-SERIES = {"in_sine", "out_sine", "in_out_sine"}  # the series sine instead of np.sin
+#: The series sine instead of np.sin: the sine easings' own kernels and the in-place ones.
+SERIES = {"in_sine", "out_sine", "in_out_sine", "in_elastic", "out_elastic"}
 
 
 def test_the_direct_kernels_are_the_hand_written_and_in_place_ones() -> None:
-    """Hand-written: polynomials, linear, sine in/out/in_out, bounce in/out; compiled in place
-    from their source: back, expo, circ and elastic in/out; not the wrappers."""
+    """Hand-written: polynomials (but out_quad), linear, sine in/out/in_out, bounce in/out;
+    compiled in place from their source: out_quad, back, expo, circ and elastic in/out; not
+    the wrappers."""
     want = {"linear", "in_sine", "out_sine", "in_out_sine", "in_bounce", "out_bounce"}
     want |= {f"{v}_{f}" for f in ("back", "expo", "circ", "elastic") for v in ("in", "out")}
     want |= {f"{v}_{f}" for f in ("quad", "cubic", "quart", "quint")

@@ -3,9 +3,11 @@
 Formulas from R. Penner, *Programming Macromedia Flash MX* (2002), ch. 7 (his
 ``easeInBack``, ``easeOutElastic``, ``easeOutBounce`` ...), with the same default constants:
 
-* back, overshoot ``s`` (1.70158, a 10 % overshoot): ``in(t) = t²((s + 1)t − s)``, written
-  ``t²(t + s(t − 1))`` so ``in(1) = 1`` exactly; ``out(t) = 1 + u²(u + s·t)`` with ``u = t − 1``
-  (= ``1 − in(1 − t)``). The in-out/out-in halves use ``s·1.525`` as Penner's easeInOutBack;
+* back, overshoot ``s`` (1.70158, a 10 % overshoot): ``in(t) = t²((s + 1)t − s)``, as Penner
+  writes it (four operations: a faster call than ``t²(t + s(t − 1))``, bench/README.md), its
+  array forms pinned to ``in(1) = 1``, which ``fl(s + 1) − s`` misses by an ulp for Penner's
+  ``s``; ``out(t) = 1 + u²(u + s·t)`` with ``u = t − 1`` (= ``1 − in(1 − t)``, exact at both
+  ends). The in-out/out-in halves use ``s·1.525`` as Penner's easeInOutBack;
 * elastic, amplitude ``a ≥ 1`` and period ``p``:
   ``in(t) = −a·2^(10(t − 1))·sin((t − 1 − σ)·2π/p)``,
   ``out(t) = a·2^(−10t)·sin((t − σ)·2π/p) + 1`` with ``σ = p/(2π)·asin(1/a)``; the ends are
@@ -89,9 +91,10 @@ OVERSHOOT = 1.70158
 HALF_OVERSHOOT_FACTOR = 1.525
 S, S2 = OVERSHOOT, OVERSHOOT * HALF_OVERSHOOT_FACTOR
 
-#: ``in`` and ``out`` of back with overshoot ``S`` (``u = t − 1``; ``in(1) = 1`` exactly).
+#: ``in`` and ``out`` of back with overshoot ``S`` (``u = t − 1``); ``S + 1.0`` is folded into
+#: one constant when the fast path is compiled.
 BACK_SOURCES = (
-    "tt = t * t\nreturn tt * (t + S * (t - 1.0))",
+    "tt = t * t\nreturn tt * ((S + 1.0) * t - S)",
     "u = t - 1.0\nreturn 1.0 + u * u * (u + S * t)",
 )
 _BACK_HALVES = (BACK_SOURCES[0].replace("S", "S2"), BACK_SOURCES[1].replace("S", "S2"))
@@ -106,6 +109,7 @@ in_back = define(
     """,
     BACK_SOURCES[0],
     globals(),
+    pin=True,
 )
 out_back = define(
     "out_back",
@@ -132,8 +136,8 @@ in_out_back, out_in_back = _compose(
     (0.59968184375, 0.5)
     """,
     ),
-    array_formula(_BACK_HALVES[0], globals()),
-    array_formula(_BACK_HALVES[1], globals()),
+    array_formula(_BACK_HALVES[0], globals(), pin=True),
+    array_formula(_BACK_HALVES[1], globals(), pin=True),
 )
 
 
@@ -150,7 +154,7 @@ def back(overshoot: float = OVERSHOOT) -> Family:
     """
     s = non_negative("overshoot", overshoot)
     return _factory_family(
-        f"back({s!r})", BACK_SOURCES, {"S": s}, {"S": s * HALF_OVERSHOOT_FACTOR}
+        f"back({s!r})", BACK_SOURCES, {"S": s}, {"S": s * HALF_OVERSHOOT_FACTOR}, pin=True
     )
 
 
@@ -245,24 +249,51 @@ def elastic(amplitude: float = AMPLITUDE, period: float = PERIOD) -> Family:
 #: Arcs 2-4 of the out-bounce in x = 2.75·t: (x − shift)² + lift (arc 1 is x²), each from
 #: its join with the one before (x = 1, 2, 2.5): the one definition of bounce.
 ARCS = ((1.0, 1.5, 0.75), (2.0, 2.25, 0.9375), (2.5, 2.625, 0.984375))
-_ARCS = tuple((shift, lift) for _join, shift, lift in ARCS)
+#: Penner's arcs halve: arc i (arc 1 included, as shift 0 and lift 0) has half-width
+#: ``h = 2⁻ⁱ⁺¹``, spans ``[3 − 4h, 3 − 2h)`` in x, peaks at ``shift = 3 − 3h`` and lifts by
+#: ``1 − h²`` (so it touches 1 at both ends; arc 1's left end, −1, is outside [0, 1]). The
+#: array form reads ``h`` from the exponent of ``3 − x`` (:func:`_bounce_into`), which is why
+#: this law is checked here, on the table.
+_FIRST_ARC = (-1.0, 0.0, 0.0)
+if any(
+    (join, shift, lift) != (3.0 - 4.0 * h, 3.0 - 3.0 * h, 1.0 - h * h)
+    for h, (join, shift, lift) in zip((1.0, 0.5, 0.25, 0.125), (_FIRST_ARC, *ARCS), strict=True)
+):  # pragma: no cover (a guard on the constants above)
+    raise AssertionError("bounce's arcs no longer halve: _bounce_into needs another form")
+
+#: The exponent bits of a float64: ``bits & mask`` is the largest power of two ``≤ |v|``.
+_EXPONENT = np.int64(0x7FF0000000000000)
+
+
+def _bounce_into(u: FloatArray, out: FloatArray) -> None:
+    """``out = out_bounce(u)`` on an array in [0, 1], with no branch: each element's arc read
+    from the exponent of ``w = 3 − x`` (``u`` is not ``out``).
+
+    With ``x = 2.75·u``, arc i holds ``w`` in ``(2h, 4h]`` (the ARCS law above), so the power
+    of two ``E ≤ w`` is ``2h`` (at a join, where the arcs meet at exactly 1, ``E`` picks the
+    arc before the one the scalar chain picks: the same 1). ``shift = 3 − 1.5E`` and
+    ``lift = 1 − E²/4`` are then exact, and ``(x − shift)² + lift`` is the scalar path's
+    ``t * t + lift`` after ``t = 2.75 * t − shift``, operation for operation: the same bits.
+    ``w`` rounds only on arc 1 (``x < 1``), never out of ``[2, 3]``. Eleven passes, against
+    fourteen for the lower envelope of the four parabolas that this replaces.
+    """
+    x = np.multiply(u, 2.75)
+    e = np.subtract(3.0, x)
+    np.bitwise_and(e.view(np.int64), _EXPONENT, out=e.view(np.int64))  # E
+    np.multiply(e, e, out=out)
+    out *= -0.25
+    out += 1.0  # lift = 1 − E²/4
+    e *= -1.5
+    e += 3.0  # shift = 3 − 1.5E
+    x -= e
+    x *= x
+    out += x
 
 
 def _b_out_bounce(t: FloatArray) -> FloatArray:
-    """The four arcs on an array, with no branch and no arc index: their lower envelope.
-
-    The arcs are parabolas of equal curvature, so any two cross exactly once, and neighbours
-    cross exactly at the joins (where both are 1): on each arc's interval its own parabola is
-    the lowest. ``min`` of the four therefore is the bounce; each value is computed as on the
-    scalar path. Measured faster than ``np.select`` (3x) and than an arc-index look-up.
-    """
-    x = 2.75 * t
-    out = x * x
-    for shift, lift in _ARCS:
-        r = x - shift
-        r *= r
-        r += lift
-        np.minimum(out, r, out=out)
+    """The four arcs on an array (:func:`_bounce_into`)."""
+    out = np.empty_like(t)
+    _bounce_into(t, out)
     return out
 
 
@@ -281,11 +312,13 @@ def _bounce_chain(*, checked: bool) -> str:
     :func:`_first_reaching`, so each branch is the one ``x = 2.75·t`` picks).
 
     ``checked`` folds the range test in: ``t > 0`` on the first arc, ``t < 1`` on the last
-    (NaN fails every test), which costs less than a separate test.
+    (NaN fails every test), which costs less than a separate test. An arc rebinds ``t`` to
+    its ``x`` or ``x − shift`` rather than naming a new local: measured fewer CPython 3.11
+    instructions per call (a frame slot fewer), and ``t`` is not read again on that branch.
     """
     arcs = [f"if t < {_first_reaching(1.0)!r}:"]
-    arcs += ["    if t > 0.0:", "        x = 2.75 * t", "        return x * x"] if checked else [
-        "    x = 2.75 * t", "    return x * x"]  # fmt: skip
+    arcs += ["    if t > 0.0:", "        t = 2.75 * t", "        return t * t"] if checked else [
+        "    t = 2.75 * t", "    return t * t"]  # fmt: skip
     for i, (_join, shift, lift) in enumerate(ARCS):
         last = i == len(ARCS) - 1
         if last and not checked:
@@ -294,7 +327,7 @@ def _bounce_chain(*, checked: bool) -> str:
             upper = ARCS[i + 1][0] if not last else None
             test = f"t < {_first_reaching(upper)!r}" if upper is not None else "t < 1.0"
             arcs += [f"elif {test}:"]
-        arcs += [f"    x = 2.75 * t - {shift!r}", f"    return x * x + {lift!r}"]
+        arcs += [f"    t = 2.75 * t - {shift!r}", f"    return t * t + {lift!r}"]
     return "\n".join(arcs)
 
 
@@ -304,25 +337,8 @@ _IN_BOUNCE_SOURCE = reflect(BOUNCE_SOURCE)
 _b_in_bounce = reflect_batch(_b_out_bounce)
 
 
-def _k_bounce_into(x: FloatArray, out: FloatArray) -> None:
-    """The lower envelope of :func:`_b_out_bounce` at ``x = 2.75·t`` (``x`` is overwritten)."""
-    np.multiply(x, x, out=out)
-    r = np.empty_like(x)
-    for shift, lift in _ARCS:
-        np.subtract(x, shift, out=r)
-        r *= r
-        r += lift
-        np.minimum(out, r, out=out)
-
-
-def _k_out_bounce(t: FloatArray, out: FloatArray) -> None:
-    _k_bounce_into(np.multiply(t, 2.75), out)
-
-
 def _k_in_bounce(t: FloatArray, out: FloatArray) -> None:
-    x = np.subtract(1.0, t)
-    x *= 2.75
-    _k_bounce_into(x, out)
+    _bounce_into(np.subtract(1.0, t), out)
     np.subtract(1.0, out, out=out)
 
 
@@ -337,7 +353,7 @@ out_bounce = define(
     globals(),
     checked=True,
     array=_b_out_bounce,
-    kernel=_k_out_bounce,
+    kernel=_bounce_into,
 )
 in_bounce = define(
     "in_bounce",
