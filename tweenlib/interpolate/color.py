@@ -155,13 +155,21 @@ def emit_colors(kind: Any, rgba: FloatArray, whole: FloatArray, n: int) -> list[
         channels = (whole.astype(np.int64) if ints else rgba)[:, :n].T.tolist()
         values = list(zip(*channels, strict=True))
         return values if container is tuple else list(map(container, values))
-    r, g, b, a = whole.astype(np.int64).T
+    # the channels packed as one int (0xRRGGBBAA, or 0xRRGGBB): a dot product of whole
+    # numbers below 2**32, exact in any order of summation
+    packed = (whole @ (_PACK_RGBA if n == 4 or kind != "hex" else _PACK_RGB)).astype(np.int64)
     if kind == "hex":  # (the packed int printed as hex digits: one format a colour)
-        if n == 4:
-            return [f"#{p:08x}" for p in ((r << 24) | (g << 16) | (b << 8) | a).tolist()]
-        return [f"#{p:06x}" for p in ((r << 16) | (g << 8) | b).tolist()]
+        return (
+            [f"#{p:08x}" for p in packed.tolist()]
+            if n == 4
+            else [f"#{p:06x}" for p in packed.tolist()]
+        )
     # pygame.Color reads one 0xRRGGBBAA int faster than four channels
-    return list(map(kind, ((r << 24) | (g << 16) | (b << 8) | a).tolist()))
+    return list(map(kind, packed.tolist()))
+
+
+_PACK_RGBA = np.array([2.0**24, 2.0**16, 2.0**8, 1.0])
+_PACK_RGB = np.array([2.0**16, 2.0**8, 1.0, 0.0])
 
 
 def parse_color(color: ColorLike) -> tuple[float, float, float, float]:

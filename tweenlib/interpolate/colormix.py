@@ -38,6 +38,7 @@ __all__ = [
     "fix_hue_array",
     "mix_array",
     "mix_scalar",
+    "wrap_degrees",
 ]
 
 #: CSS Color 4 hue interpolation methods.
@@ -167,15 +168,39 @@ def blend_result_rows(rows: FloatArray, space: str) -> FloatArray:
     >>> blend_result_rows(np.array([[-60.0, 0.75, 0.75, 0.75]]), "hsv").tolist()
     [[255.0, 0.0, 255.0, 191.25]]
     """
-    alpha = rows[..., 3:4]
-    with np.errstate(over="ignore"):  # (a subnormal alpha: inf, as the scalar division)
-        coords = rows[..., :3] / np.where(alpha != 0.0, alpha, 1.0)
+    cols = rows.T  # (4, ...): each channel one (contiguous, for channel rows) array
+    alpha = cols[3]
+    div = alpha + (alpha == 0.0)  # alpha, or 1.0 where it is ±0 (x + 0.0 is x otherwise)
+    coords = np.empty((3, *alpha.shape))
     hi = HUE_INDEX.get(space, -1)
-    if hi >= 0:  # (a hue is not premultiplied: wrapped, not divided)
-        coords[..., hi] = rows[..., hi] % 360.0
-    rgb = np.clip(from_space_array(coords, space), 0.0, 1.0)
-    out: FloatArray = 255.0 * np.concatenate([rgb, np.clip(alpha, 0.0, 1.0)], axis=-1)
-    return out
+    with np.errstate(over="ignore"):  # (a subnormal alpha: inf, as the scalar division)
+        if hi < 0:
+            np.divide(cols[:3], div, out=coords)
+        else:  # (a hue is not premultiplied: wrapped, not divided)
+            wrap_degrees(cols[hi], coords[hi])
+            rest = slice(1, 3) if hi == 0 else slice(0, 2)
+            np.divide(cols[rest], div, out=coords[rest])
+    rgb = from_space_array(coords.T, space).T
+    out = np.empty((4, *alpha.shape))
+    np.maximum(rgb, 0.0, out=out[:3])
+    np.maximum(alpha, 0.0, out=out[3])
+    np.minimum(out, 1.0, out=out)  # clipped to [0, 1] (NaN stays NaN, as np.clip)
+    out *= 255.0
+    result: FloatArray = out.T
+    return result
+
+
+def wrap_degrees(x: FloatArray, out: FloatArray) -> None:
+    """``out = x % 360.0`` (numpy's and Python's floored remainder, bit for bit) in fewer
+    element operations: ``fmod`` is exact, and the floored remainder is it plus 360 where
+    it is below 0 (the sum rounded alike); ``r + 0.0`` gives a zero remainder its +0.0.
+
+    >>> out = np.empty(4); wrap_degrees(np.array([-90.0, 370.0, -0.0, -720.0]), out)
+    >>> out.tolist()
+    [270.0, 10.0, 0.0, 0.0]
+    """
+    np.fmod(x, 360.0, out=out)
+    out += 360.0 * (out < 0.0)
 
 
 def round_half_up_rows(rows: FloatArray, blended: FloatArray, space: str) -> FloatArray:
@@ -184,11 +209,14 @@ def round_half_up_rows(rows: FloatArray, blended: FloatArray, space: str) -> Flo
     rounding boundary (where an ulp of ``pow`` could tip it) is blended again by the
     scalar function. Returns floats holding whole numbers, shape ``(m, 4)``."""
     shifted = blended + 0.5
+    if space not in ("linear", "oklab", "oklch"):
+        return np.floor(shifted, out=shifted)
     whole = np.floor(shifted)
-    if space in ("linear", "oklab", "oklch"):
-        frac = shifted - whole
-        near = np.flatnonzero(((frac < 1e-9) | (frac > 1.0 - 1e-9)).any(axis=-1))
-        for i in near.tolist():
+    frac = np.subtract(shifted, whole, out=shifted)  # in [0, 1); near 0 or 1: a boundary
+    frac -= 0.5
+    near = np.abs(frac, out=frac) > 0.5 - 1e-9
+    if near.any():
+        for i in np.flatnonzero(near.any(axis=-1)).tolist():
             whole[i] = np.floor(np.array(blend_result(rows[i].tolist(), space)) + 0.5)
     return whole
 

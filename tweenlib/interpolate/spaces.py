@@ -201,18 +201,35 @@ def rgb_to_hsv_array(rgb: FloatArray) -> FloatArray:
 
 
 def hsv_to_rgb_array(hsv: FloatArray) -> FloatArray:
-    """Array form of :func:`hsv_to_rgb` on ``(..., 3)``."""
-    hue, sat = hsv[..., 0:1], hsv[..., 1:2]
-    h = np.where(hue == hue, hue, 0.0) / 60.0  # (NaN as in the scalar form; inf stays inf)
-    v = hsv[..., 2:3]
-    vs = np.where(sat == sat, v * sat, 0.0)
-    k = _SECTOR_SHIFTS + h
-    if k.size and k.min() >= 0.0 and k.max() < 12.0:  # hues in [0°, 360°]: one turn at most
-        k = np.where(k >= 6.0, k - 6.0, k)  # = k % 6.0 bit for bit here (k − 6 is exact)
+    """Array form of :func:`hsv_to_rgb` on ``(..., 3)``: its operations, in place on one
+    ``(3, ...)`` array of the three channels (``.T``: the channels are contiguous when
+    ``hsv`` is a view of channel rows, as the Tweener's batch path gives it); the result
+    is a ``(..., 3)`` view of that array."""
+    c = hsv.T
+    hue, sat, v = c[0], c[1], c[2]
+    h = hue / 60.0
+    vs = v * sat
+    lo, hi = (float(h.min()), float(h.max())) if h.size else (0.0, 0.0)
+    if lo != lo:  # a missing (NaN) hue, as in the scalar form: any hue, say 0 (inf stays)
+        h = np.where(hue == hue, hue, 0.0) / 60.0
+        lo, hi = float(h.min()), float(h.max())
+    if vs.size and math.isnan(vs.sum()):  # (a reduction: NaN if any is) missing saturation
+        vs = np.where(sat == sat, vs, 0.0)
+    k = _SECTOR_SHIFTS.reshape((3,) + (1,) * h.ndim) + h
+    if 1.0 + lo >= 0.0 and 5.0 + hi < 12.0:
+        # every k in [0, 12) (the least and largest k, as the sums are monotonic): one turn
+        # at most, and k − 6 is exact there, = k % 6.0 bit for bit (k − 0.0 is k)
+        turn = np.greater_equal(k, 6.0, out=np.empty_like(k))  # 0.0 / 1.0
+        turn *= 6.0
+        k -= turn
     else:
         k %= 6.0
-    ramp = np.maximum(np.minimum(np.minimum(k, 4.0 - k), 1.0), 0.0)  # (the scalar _ramp)
-    rgb: FloatArray = v - vs * ramp
+    ramp = np.subtract(4.0, k)  # max(0, min(k, 4 − k, 1)), the scalar _ramp
+    np.minimum(k, ramp, out=ramp)
+    np.minimum(ramp, 1.0, out=ramp)
+    np.maximum(ramp, 0.0, out=ramp)
+    ramp *= vs
+    rgb: FloatArray = np.subtract(v, ramp, out=ramp).T  # v − v·s·ramp
     return rgb
 
 

@@ -7,7 +7,9 @@ Registered with :mod:`tweenlib.interpolate` on import (see :mod:`tweenlib.pygame
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Callable, Sequence
+from itertools import repeat
 from typing import Any, TypeAlias, TypeVar, cast, overload
 
 import numpy as np
@@ -130,11 +132,13 @@ def prepare_vector(a: VectorT, b: VectorT | Sequence[float]) -> Prepared[VectorT
 def _vector_rows(cls: type) -> RowsBuilder:
     """Vectors of ``cls`` from rows: ``-0 + row``, pygame's addition of a sequence, which
     builds a vector several times faster than its constructor; adding −0.0 gives every
-    component back bit for bit (−0.0 included)."""
+    component back bit for bit (−0.0 included). The rows are zipped from the columns'
+    lists, one C-level pipeline (``zip`` hands the same tuple back while the sum does not
+    keep it, and ``operator.add`` skips the bound method of a ``map(v.__add__, ...)``)."""
     negative_zero = cls(*([-0.0] * len(cls())))
 
     def rows(block: FloatArray) -> list[Any]:
-        return [negative_zero + row for row in block.tolist()]
+        return list(map(operator.add, repeat(negative_zero), zip(*block.T.tolist(), strict=True)))
 
     return rows
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import collections
 import functools
+import operator
 import weakref
 from collections.abc import Callable
 from typing import Any
@@ -34,7 +35,7 @@ import numpy as np
 from tweenlib.easing import is_builtin
 from tweenlib.tween._rowset import Broken, Group, RowSet
 
-__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "consume"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume"]
 
 #: Rows from which the batch path is used.
 BATCH_MIN = 256
@@ -44,6 +45,12 @@ Row = tuple[Any, ...]
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
 consume: Callable[[Any], Any] = functools.partial(collections.deque, maxlen=0)
+
+#: ``call(f)`` is ``f()``: ``map(call, refs)`` calls weak references in C (Python 3.11+;
+#: on 3.10 the same through a method caller).
+call: Callable[[Callable[[], Any]], Any] = getattr(
+    operator, "call", operator.methodcaller("__call__")
+)
 
 
 def batchable(ease: Callable[[float], float]) -> bool:
@@ -58,27 +65,27 @@ class _Group(Group[Row]):
     strongly by their tween anyway; their group keeps the objects themselves, so the
     per-frame write is the same one C-level ``setattr`` loop as for weak references."""
 
-    __slots__ = ("a", "b", "check", "dur", "ease", "names", "objs", "refs", "t_act")
+    __slots__ = ("_high", "_low", "a", "b", "check", "names", "objs", "refs")
 
     def __init__(self, rows: list[Row], strong: bool) -> None:
-        super().__init__([r[0] for r in rows])
+        super().__init__([r[0] for r in rows], [r[3] for r in rows], [r[4] for r in rows],
+                         rows[0][7])  # fmt: skip
         self.refs = [r[1] for r in rows]
         self.objs = [r[1]() for r in rows] if strong else None  # (strong: never collected)
         self.names = [r[2] for r in rows]
-        self.t_act = np.array([r[3] for r in rows])
-        self.dur = np.array([r[4] for r in rows])
         self.a = np.array([r[5] for r in rows])
         self.b = np.array([r[6] for r in rows])
-        self.ease = rows[0][7]
+        self._low, self._high = np.empty(len(rows)), np.empty(len(rows))
         self.check = rows[0][8]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
-        e = self.ease(self.knobs(now, self.t_act, self.dur, fell))
-        vals = ((1.0 - e) * self.a + e * self.b).tolist()
+        e = self.eased(now, fell)
+        low = np.subtract(1.0, e, out=self._low)  # (1 − e)·a + e·b, as the scalar path
+        low *= self.a
+        vals = np.add(low, np.multiply(e, self.b, out=self._high), out=low).tolist()
         if self.nlive == len(vals) and not self.check:
-            try:  # the common case: the targets, then one C-level setattr loop
-                # (a comprehension calls weak references faster than a map on 3.11+)
-                objs = self.objs if self.objs is not None else [r() for r in self.refs]
+            try:  # the common case: one C-level loop of target calls and setattr
+                objs = self.objs if self.objs is not None else map(call, self.refs)
                 consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:

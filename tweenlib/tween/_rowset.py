@@ -12,11 +12,13 @@ reason (a control) is dropped at the next run.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable
 from typing import Any, Generic, TypeVar
 
 import numpy as np
 
+from tweenlib.easing import kernel
 from tweenlib.typing import FloatArray
 
 __all__ = ["Broken", "Group", "RowSet"]
@@ -28,14 +30,38 @@ RowT = TypeVar("RowT")
 
 
 class Group(Generic[RowT]):
-    """The rows of one group: which are live, and the tweens they belong to."""
+    """The rows of one group: which are live, the tweens they belong to, and their clock.
 
-    __slots__ = ("live", "nlive", "tweens")
+    The rows share one built-in ease; :meth:`eased` gives their eased knobs each frame in
+    buffers the group keeps (no fresh arrays a frame): ``u = now − t_act``, ``u / dur``,
+    then the ease's unchecked kernel (:func:`tweenlib.easing.kernel`, the very formula its
+    array path runs). While the driver time is within :attr:`calm` no row can have ended
+    and every ``u`` is >= 0, so the end test and the clip are skipped."""
 
-    def __init__(self, tweens: list[Any]) -> None:
+    __slots__ = ("_eased", "_kernel", "_knob", "calm", "dur", "ease", "live", "nlive",
+                 "t_act", "tweens")  # fmt: skip
+
+    def __init__(self, tweens: list[Any], t_act: list[float], dur: list[float], ease: Any) -> None:
         self.tweens = tweens
         self.live: np.ndarray[Any, np.dtype[np.bool_]] = np.ones(len(tweens), dtype=bool)
         self.nlive = len(tweens)
+        self.t_act = np.array(t_act, dtype=np.float64)
+        self.dur = np.array(dur, dtype=np.float64)
+        self.ease = ease
+        self._kernel = kernel(ease)
+        self._knob = np.empty(len(tweens))
+        self._eased = np.empty(len(tweens))
+        self.calm = self._calm()
+
+    def _calm(self) -> tuple[float, float]:
+        """The driver times ``[since, until)`` in which every live row has
+        ``0 <= now − t_act < dur`` in floating point: from the latest start (no ``u < 0``)
+        to the earliest end less a margin of 1e-9 of its magnitude, far more than the
+        rounding of ``now − t_act`` and of the bound itself (empty when nothing is live)."""
+        t, d = self.t_act[self.live], self.dur[self.live]
+        if not t.size:
+            return (math.inf, -math.inf)
+        return (float(t.max()), float((t + d - 1e-9 * (d + np.abs(t))).min()))
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         raise NotImplementedError
@@ -43,15 +69,24 @@ class Group(Generic[RowT]):
     def live_rows(self) -> list[RowT]:
         raise NotImplementedError
 
-    def knobs(self, now: float, t_act: FloatArray, dur: FloatArray, fell: list[Any]) -> FloatArray:
-        """``u / duration`` of every row at driver time ``now``, clipped to [0, 1]; the rows
-        whose play ended (``u >= duration``) are taken out and their tweens fall back."""
-        u = now - t_act
-        over = u >= dur
-        if over.any():
-            for i in np.flatnonzero(over & self.live).tolist():
-                self.take_out(i, fell)
-        return np.clip(u / dur, 0.0, 1.0)
+    def eased(self, now: float, fell: list[Any]) -> FloatArray:
+        """The eased knob of every row at driver time ``now`` (a buffer reused each frame):
+        ``ease(clip(u / duration, 0, 1))``; the rows whose play ended (``u >= duration``)
+        are taken out and their tweens fall back."""
+        knob = np.subtract(now, self.t_act, out=self._knob)
+        since, until = self.calm
+        if since <= now < until:
+            np.divide(knob, self.dur, out=knob)  # (in [0, 1): nothing to clip)
+        else:
+            over = knob >= self.dur
+            if over.any():
+                for i in np.flatnonzero(over & self.live).tolist():
+                    self.take_out(i, fell)
+                self.calm = self._calm()
+            np.divide(knob, self.dur, out=knob)
+            np.clip(knob, 0.0, 1.0, out=knob)
+        self._kernel(knob, self._eased)
+        return self._eased
 
     def take_out(self, i: int, fell: list[Any] | None) -> None:
         """Mask row ``i`` out; its tween falls back to the general path if ``fell`` is given."""
@@ -77,6 +112,7 @@ class RowSet(Generic[RowT]):
         self._tail: list[RowT] = []
         self._groups: list[Group[RowT]] = []
         self._left = False
+        self._changed = False  # rows added, fallen, broken or left since the last settle
 
     # what a kind of row provides ---------------------------------------------------------
     def _tween(self, row: RowT) -> Any:
@@ -105,10 +141,11 @@ class RowSet(Generic[RowT]):
 
     def add(self, row: RowT) -> None:
         self._tail.append(row)
+        self._changed = True
 
     def left(self) -> None:
         """A row's tween left the lean path (its ``_fast`` is now False)."""
-        self._left = True
+        self._left = self._changed = True
 
     def run(self, now: float, broken: Broken) -> list[Any]:
         """Write every row's value at driver time ``now``; return the tweens that fell
@@ -119,10 +156,14 @@ class RowSet(Generic[RowT]):
                 g.drop_left()
             self._left = False
         fell: list[Any] = []
+        was_broken = len(broken)
         for g in self._groups:
             if g.nlive:
                 g.run(now, fell, broken)
+        if fell or len(broken) > was_broken:
+            self._changed = True
         if self._tail and not self._run_tail(now, fell, broken):
+            self._changed = True
             gone = {id(tw) for tw in fell} | {id(tw) for tw, _exc in broken}
             self._tail = [r for r in self._tail if id(self._tween(r)) not in gone]
         if len(fell) > 1:  # the rows of a tween with several properties fall together
@@ -130,7 +171,11 @@ class RowSet(Generic[RowT]):
         return fell
 
     def settle(self) -> None:
-        """Between frames: regroup when the tail or the dead rows grew large."""
+        """Between frames: regroup when the tail or the dead rows grew large (nothing to
+        do when no row was added, fell, broke or left since the last settle)."""
+        if not self._changed:
+            return
+        self._changed = False
         live = sum(g.nlive for g in self._groups)
         size = sum(len(g.tweens) for g in self._groups)
         tail = len(self._tail)

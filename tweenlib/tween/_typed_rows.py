@@ -44,7 +44,7 @@ import numpy as np
 
 from tweenlib.interpolate import Prepared
 from tweenlib.interpolate.prepared import is_numeric
-from tweenlib.tween._lean import batchable, consume
+from tweenlib.tween._lean import batchable, call, consume
 from tweenlib.tween._rowset import Broken, Group, RowSet
 from tweenlib.tween.props import RowsForm, writer_rows
 
@@ -111,17 +111,20 @@ class _Group(Group[TypedRow]):
     attributes), ``setattr`` of the last part on the live owner (one dotted path), or each
     row's own ``put`` (owners that hand out copies)."""
 
-    __slots__ = ("check", "dur", "ease", "end", "last", "names", "objs", "owner", "refs",
-                 "rows", "start", "t_act", "values")  # fmt: skip
+    __slots__ = ("_high", "check", "end", "last", "names", "objs", "owner", "refs", "rows",
+                 "start", "values")  # fmt: skip
 
     def __init__(self, rows: list[TypedRow], key: tuple[Any, ...]) -> None:
-        super().__init__([r.tween for r in rows])
+        super().__init__([r.tween for r in rows], [r.t_act for r in rows],
+                         [r.dur for r in rows], rows[0].ease)  # fmt: skip
         self.rows = rows
-        self.t_act = np.array([r.t_act for r in rows])
-        self.dur = np.array([r.dur for r in rows])
-        self.start = np.array([r.prep.start_columns for r in rows], dtype=np.float64)
-        self.end = np.array([r.prep.end_columns for r in rows], dtype=np.float64)
-        self.ease, self.check = rows[0].ease, rows[0].check
+        # columns as rows of the arrays, (width, m): each column is contiguous, so the
+        # blend broadcasts the knobs along it and a rows builder's per-column work (and
+        # its ``tolist``) runs on contiguous memory; the builder gets the (m, width) view
+        self.start = np.array([r.prep.start_columns for r in rows], dtype=np.float64).T.copy()
+        self.end = np.array([r.prep.end_columns for r in rows], dtype=np.float64).T.copy()
+        self._high = np.empty_like(self.end)
+        self.check = rows[0].check
         self.values: RowsForm = key[4]
         self.refs = [r.ref for r in rows]
         self.objs = [r.ref() for r in rows] if key[2] else None  # (strong: never collected)
@@ -134,9 +137,10 @@ class _Group(Group[TypedRow]):
             self.owner, self.last = operator.attrgetter(".".join(parts[:-1])), parts[-1]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
-        ease: Any = self.ease  # (a built-in: it takes arrays too)
-        e = np.asarray(ease(self.knobs(now, self.t_act, self.dur, fell)))[:, None]
-        block = (1.0 - e) * self.start + e * self.end
+        e = self.eased(now, fell)
+        low = self.start * np.subtract(1.0, e)  # (1 − e)·start + e·end, as ``at``; a fresh
+        low += np.multiply(self.end, e, out=self._high)  # array: the values may keep it
+        block = low.T
         try:
             values = self.values(block)
         except Exception:  # (a user's rows builder) row by row, to isolate the row that raises
@@ -146,7 +150,7 @@ class _Group(Group[TypedRow]):
             return
         if self.nlive == len(values) and not self.check:
             try:  # the common case: the targets, then one C-level (owner,) setattr loop
-                objs = self.objs if self.objs is not None else [r() for r in self.refs]
+                objs = self.objs if self.objs is not None else map(call, self.refs)
                 if self.names is not None:
                     consume(map(setattr, objs, self.names, values))
                     return
