@@ -25,8 +25,14 @@ from tweenlib.interpolate import (
     to_space,
 )
 from tweenlib.interpolate.color import emit_color, emit_colors
-from tweenlib.interpolate.colormix import blend_result, blend_result_rows, round_half_up_rows
+from tweenlib.interpolate.colormix import (
+    blend_result,
+    blend_result_rows,
+    round_half_up_rows,
+    wrap_degrees,
+)
 from tweenlib.interpolate.spaces import SPACES as _ALL_SPACES
+from tweenlib.interpolate.spaces import hsv_to_rgb, hsv_to_rgb_array
 
 channel = st.floats(min_value=0.0, max_value=255.0, allow_nan=False)
 rgb_f = st.tuples(channel, channel, channel)
@@ -443,3 +449,46 @@ def test_emit_colors_is_emit_color_of_each_row(kind: Any, n: int) -> None:
     got = emit_colors(kind, rgba, np.floor(rgba + 0.5), n)
     want = [emit_color(kind, tuple(r), n) for r in rgba.tolist()]
     assert got == want and [type(g) for g in got] == [type(w) for w in want]
+
+
+def test_blend_result_rows_reads_channel_rows_alike() -> None:
+    """The Tweener hands its rows as a view of channel rows (``(4, m)`` transposed): the
+    same values as row-major rows, bit for bit, in every space."""
+    rng = np.random.default_rng(11)
+    raw = [tuple(r) for r in rng.uniform(-400.0, 400.0, (64, 4)).tolist()]
+    for space in _ALL_SPACES:
+        rows = _blend_rows(space, raw)  # (alpha: any sign is fine here, as the scalar)
+        channel_rows = np.ascontiguousarray(rows.T).T
+        got = blend_result_rows(channel_rows, space)
+        assert np.array_equal(got, blend_result_rows(rows, space), equal_nan=True)
+
+
+_degrees = st.floats(allow_nan=True, allow_infinity=True) | st.floats(-720.0, 720.0)
+
+
+@given(st.lists(_degrees, min_size=1, max_size=30))
+def test_wrap_degrees_is_the_floored_remainder(xs: list[float]) -> None:
+    """``x % 360.0`` bit for bit, the sign of a zero included (NaN for NaN and infinities)."""
+    out = np.empty(len(xs))
+    with np.errstate(invalid="ignore"):
+        wrap_degrees(np.array(xs), out)
+    for x, got in zip(xs, out.tolist(), strict=True):
+        want = x % 360.0 if math.isfinite(x) else math.nan
+        if math.isnan(want):
+            assert math.isnan(got)
+        else:
+            assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
+
+
+_hsv_hue = st.floats(-800.0, 800.0) | st.sampled_from([math.nan, 0.0, 360.0, -60.0, 359.5])
+_hsv_unit = st.floats(0.0, 1.0) | st.just(math.nan)
+
+
+@given(st.lists(st.tuples(_hsv_hue, _hsv_unit, st.floats(0.0, 1.0)), min_size=1, max_size=30))
+def test_hsv_to_rgb_array_is_the_scalar_bit_for_bit(rows: list[tuple[float, ...]]) -> None:
+    """Every branch of the array inverse (missing hue or saturation, hues past one turn)
+    gives the scalar ``hsv_to_rgb`` of each row, in both memory layouts."""
+    hsv = np.array(rows, dtype=np.float64)
+    want = np.array([hsv_to_rgb(*r) for r in rows])
+    assert np.array_equal(hsv_to_rgb_array(hsv), want)
+    assert np.array_equal(hsv_to_rgb_array(np.ascontiguousarray(hsv.T).T), want)

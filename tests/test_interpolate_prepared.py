@@ -28,6 +28,7 @@ from tweenlib.interpolate import (
     register_interpolator,
     to_hex,
 )
+from tweenlib.interpolate.prepared import COLOR_BLOCK
 
 knob_t = st.floats(min_value=-0.5, max_value=1.5, allow_nan=False).filter(
     lambda t: t not in (0.0, 1.0)
@@ -307,3 +308,16 @@ def test_pygame_color_reads_a_colour_name() -> None:
     pygame = pytest.importorskip("pygame")
     p = prepare(pygame.Color("black"), "white")
     assert p.at(0.5) == pygame.Color(128, 128, 128) and p.at(1.0) == pygame.Color("white")
+
+
+@pytest.mark.parametrize("space", ["hsv", "oklab"])
+def test_colour_rows_past_one_block_are_each_rows_colour(space: str) -> None:
+    """A colour rows builder converts long blocks a piece at a time: the same colours."""
+    rng = np.random.default_rng(5)
+    p = prepare((10, 200, 30), (250, 5, 90), space=space)
+    assert isinstance(p, BuildsRows)
+    assert p.start_columns is not None and p.end_columns is not None
+    ts = rng.uniform(0.0, 1.0, COLOR_BLOCK + 77).tolist()
+    block = np.array([lerp_row(p.start_columns, p.end_columns, t) for t in ts])
+    got = p.rows_builder(np.ascontiguousarray(block.T).T)  # (as the Tweener hands them)
+    assert got == [p.from_columns(row) for row in block.tolist()]

@@ -242,3 +242,30 @@ def test_a_rows_builder_that_raises_breaks_only_its_row() -> None:
         tweener.update(0.5)
     assert tweens[0].killed and not any(t.killed for t in tweens[1:])
     assert [m.gauge.level for m in meters[1:]] == pytest.approx([7.0] * 5)
+
+
+@pytest.mark.parametrize("delay", [0.0, 3 / 64])
+def test_grouped_rows_end_on_the_frame_the_general_path_ends(delay: float) -> None:
+    """Rows in whole-array groups whose play ends exactly on a frame (u == duration, binary
+    fractions) or just before it hand back to their tweens on that frame: same values and
+    the same frame of completion as the general path (floats, vectors and colours)."""
+    tweener = Tweener(vectorize_from=1)
+    pairs = []
+    for i in range(48):
+        duration = (i % 8 + 1) / 64 + (1e-12 if i % 3 == 0 else 0.0)
+        props = {"x": 10.0 + i, "pos": (float(i), 2.0 * i), "color": (i, 255 - i, 9)}
+        fast, slow = Thing(), Thing()
+        a = tweener.to(fast, props, duration, ease="in_out_cubic", delay=delay)
+        b = tweener.to(slow, props, duration, ease="in_out_cubic", delay=delay,
+                       on_update=lambda: None)  # fmt: skip
+        pairs.append((fast, slow, a, b, props))
+    grouped = 0
+    for _ in range(16):
+        tweener.update(1 / 64)
+        grouped += tweener.stats()["lean_groups"]
+        for fast, slow, a, b, props in pairs:
+            assert a.done == b.done
+            assert _close(_state(fast, props), _state(slow, props))
+            if a.done:
+                assert _state(fast, props) == _state(slow, props)
+    assert grouped  # (the rows did run whole-array)

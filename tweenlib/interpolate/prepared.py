@@ -305,13 +305,27 @@ class _Color:
 @functools.cache
 def _color_rows(kind: Any, space: str, n: int) -> RowsBuilder:
     """Colours of one kind, space and channel count, many rows at once: the whole-array
-    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike)."""
+    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike), run
+    :data:`COLOR_BLOCK` rows at a time (the conversion makes a dozen temporaries; blocks
+    keep them in cache, measured faster at 10,000 rows)."""
 
-    def rows(block: FloatArray) -> list[Any]:
+    def convert(block: FloatArray) -> list[Any]:
         rgba = blend_result_rows(block, space)
         return emit_colors(kind, rgba, round_half_up_rows(block, rgba, space), n)
 
+    def rows(block: FloatArray) -> list[Any]:
+        if len(block) <= COLOR_BLOCK:
+            return convert(block)
+        out: list[Any] = []
+        for start in range(0, len(block), COLOR_BLOCK):
+            out += convert(block[start : start + COLOR_BLOCK])
+        return out
+
     return rows
+
+
+#: Rows a colour rows builder converts in one pass (see :func:`_color_rows`).
+COLOR_BLOCK = 4096
 
 
 class _Array:
