@@ -100,6 +100,7 @@ def _inverse(m: Matrix) -> Matrix:
 M1_INV = _inverse(M1)
 M2_INV = _inverse(M2)
 _M1, _M2 = np.array(M1), np.array(M2)
+_M1_INV, _M2_INV = np.array(M1_INV), np.array(M2_INV)
 
 
 def _mul(m: Matrix, x: float, y: float, z: float) -> Triple:
@@ -140,10 +141,15 @@ def decode_array(c: FloatArray) -> FloatArray:
 
 
 def encode_array(c: FloatArray) -> FloatArray:
-    """Array form of :func:`encode`."""
+    """Array form of :func:`encode` (in place on its temporaries: it runs every frame)."""
     a = np.abs(c)
-    enc = np.where(a <= 0.0031308, 12.92 * a, 1.055 * a ** (1.0 / 2.4) - 0.055)
-    return np.copysign(enc, c)
+    enc = np.power(a, 1.0 / 2.4)
+    enc *= 1.055
+    enc -= 0.055
+    low = a <= 0.0031308
+    if low.any():
+        np.multiply(a, 12.92, out=enc, where=low)
+    return np.copysign(enc, c, out=enc)
 
 
 # --- HSV (Smith 1978) -------------------------------------------------------------------
@@ -276,11 +282,16 @@ def linear_to_oklab_array(rgb: FloatArray) -> FloatArray:
 
 
 def oklab_to_linear_array(lab: FloatArray) -> FloatArray:
-    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: the scalar function itself
-    over the columns (its sums in its order, so every row is the scalar result bit for bit;
-    a matrix product may sum in another order)."""
-    rgb = oklab_to_linear(lab[..., 0], lab[..., 1], lab[..., 2])  # type: ignore[arg-type]
-    return np.stack(rgb, axis=-1)
+    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: two matrix products on the
+    channels as rows (``(3, n)``, contiguous for channel rows); a product may sum in another
+    order than the scalar form, so a result may differ from it in the last bit (rounded
+    colours are settled by :func:`~tweenlib.interpolate.colormix.round_half_up_rows`)."""
+    c = lab.T
+    lms = _M2_INV @ c.reshape(3, -1)
+    cube = lms * lms  # (l·l)·l, as the scalar form
+    cube *= lms
+    rgb: FloatArray = (_M1_INV @ cube).reshape(c.shape).T
+    return rgb
 
 
 def oklab_to_oklch_array(lab: FloatArray) -> FloatArray:

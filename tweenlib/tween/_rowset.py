@@ -134,6 +134,9 @@ class RowSet(Generic[RowT]):
     def __len__(self) -> int:
         return len(self._tail) + sum(g.nlive for g in self._groups)
 
+    def __bool__(self) -> bool:  # (per frame: cheaper than the count)
+        return bool(self._tail or self._groups)
+
     @property
     def groups(self) -> int:
         """Number of groups on the batch path (0: every row runs in the scalar loop)."""

@@ -51,8 +51,9 @@ from tweenlib.tween.props import RowsForm, writer_rows
 __all__ = ["TYPED_BATCH_MIN", "TypedRow", "TypedRows"]
 
 #: Rows from which the batch path is used (each row's value costs more to build than a
-#: float's, so numpy pays off from fewer rows than on the float lean path).
-TYPED_BATCH_MIN = 32
+#: float's, so numpy pays off from fewer rows than on the float lean path: measured, the
+#: two paths cost the same near 16 vectors, colours or rect centres).
+TYPED_BATCH_MIN = 16
 
 
 class TypedRow:

@@ -86,7 +86,7 @@ class Tweener(TweenMaking):
         """``max_dt`` clamps each ``dt``; ``time_scale`` multiplies it. ``vectorize_from``:
         the number of lean rows of one kind from which they are computed whole-array with
         numpy rather than in a Python loop (None: never); ``"auto"`` takes where numpy wins
-        on this kind of machine, per kind (256 float rows, 32 rows of other types)."""
+        on this kind of machine, per kind (64 float rows, 16 rows of other types)."""
         self._max_dt = None if max_dt is None else positive("max_dt", max_dt)
         self._scale = non_negative("time_scale", time_scale)
         if (
@@ -468,7 +468,7 @@ class Tweener(TweenMaking):
         self._slow = keep
         self._rows.settle()
         self._typed.settle()
-        if any(batch.killed for batch in self._batches):
+        if self._batches and any(batch.killed for batch in self._batches):
             for batch in self._batches:
                 if batch.killed:
                     batch.unbind(self)  # (a killed batch takes no more steps: let it go)
