@@ -269,3 +269,31 @@ def test_grouped_rows_end_on_the_frame_the_general_path_ends(delay: float) -> No
             if a.done:
                 assert _state(fast, props) == _state(slow, props)
     assert grouped  # (the rows did run whole-array)
+
+
+def test_grouped_rows_hold_their_targets_weakly() -> None:
+    """Targets of whole-array groups die when the game drops them (the groups keep no
+    strong reference); the rows of the others are still written, and the dead ones'
+    tweens leave."""
+    import gc
+    import weakref
+
+    tweener = Tweener(vectorize_from=1)
+    things = [Thing() for _ in range(40)]
+    for i, thing in enumerate(things):
+        tweener.to(
+            thing, {"x": 50.0 + i, "pos": (i, i), "color": (0, 0, 255)}, 1.0, ease="in_out_cubic"
+        )  # (half way at 0.5)
+    tweener.update(0.25)
+    assert tweener.stats()["lean_groups"] >= 3
+    gone = [weakref.ref(t) for t in things[::2]]
+    kept = things[1::2]
+    del things, thing
+    gc.collect()
+    assert all(ref() is None for ref in gone)
+    tweener.update(0.25)
+    assert len(tweener) == len(kept)
+    for i, thing in enumerate(kept):
+        assert thing.x == pytest.approx(1.0 + (50.0 + 2 * i + 1 - 1.0) * 0.5)
+    tweener.update(1.0)
+    assert all(thing.pos == pygame.Vector2(2 * i + 1, 2 * i + 1) for i, thing in enumerate(kept))

@@ -35,7 +35,7 @@ import numpy as np
 from tweenlib.easing import is_builtin
 from tweenlib.tween._rowset import Broken, Group, RowSet
 
-__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume", "write_targets"]
 
 #: Rows from which the batch path is used (measured: the two paths cost the same near 64
 #: rows, the batch path 0.8x the scalar loop at 100 and 0.6x at 256).
@@ -54,6 +54,20 @@ call: Callable[[Callable[[], Any]], Any] = getattr(
 )
 
 
+def write_targets(refs: list[Callable[[], Any]], strong: bool) -> list[Any] | None:
+    """What a group's C-level write loop writes to, fixed when the group is built: the
+    objects themselves for targets held strongly (never collected), else weak proxies of
+    them (a write through a proxy is one call, not a reference call and a write; a target
+    gone since raises ``ReferenceError`` there and the group goes row by row, where its
+    reference says it is gone); None if a target is gone already."""
+    objs = [r() for r in refs]
+    if strong:
+        return objs
+    if any(obj is None for obj in objs):
+        return None
+    return [weakref.proxy(obj) for obj in objs]
+
+
 def batchable(ease: Callable[[float], float]) -> bool:
     """Built-in easings take arrays (their batch path); user callables may not."""
     return is_builtin(ease)
@@ -66,13 +80,13 @@ class _Group(Group[Row]):
     strongly by their tween anyway; their group keeps the objects themselves, so the
     per-frame write is the same one C-level ``setattr`` loop as for weak references."""
 
-    __slots__ = ("_high", "_low", "a", "b", "check", "names", "objs", "refs")
+    __slots__ = ("_high", "_low", "a", "b", "check", "names", "refs", "targets")
 
     def __init__(self, rows: list[Row], strong: bool) -> None:
         super().__init__([r[0] for r in rows], [r[3] for r in rows], [r[4] for r in rows],
                          rows[0][7])  # fmt: skip
         self.refs = [r[1] for r in rows]
-        self.objs = [r[1]() for r in rows] if strong else None  # (strong: never collected)
+        self.targets = write_targets(self.refs, strong)
         self.names = [r[2] for r in rows]
         self.a = np.array([r[5] for r in rows])
         self.b = np.array([r[6] for r in rows])
@@ -85,8 +99,8 @@ class _Group(Group[Row]):
         low *= self.a
         vals = np.add(low, np.multiply(e, self.b, out=self._high), out=low).tolist()
         if self.nlive == len(vals) and not self.check:
-            try:  # the common case: one C-level loop of target calls and setattr
-                objs = self.objs if self.objs is not None else map(call, self.refs)
+            try:  # the common case: one C-level setattr loop
+                objs = self.targets if self.targets is not None else map(call, self.refs)
                 consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:

@@ -44,7 +44,7 @@ import numpy as np
 
 from tweenlib.interpolate import Prepared
 from tweenlib.interpolate.prepared import is_numeric
-from tweenlib.tween._lean import batchable, call, consume
+from tweenlib.tween._lean import batchable, call, consume, write_targets
 from tweenlib.tween._rowset import Broken, Group, RowSet
 from tweenlib.tween.props import RowsForm, writer_rows
 
@@ -112,8 +112,8 @@ class _Group(Group[TypedRow]):
     attributes), ``setattr`` of the last part on the live owner (one dotted path), or each
     row's own ``put`` (owners that hand out copies)."""
 
-    __slots__ = ("_high", "check", "end", "last", "names", "objs", "owner", "refs", "rows",
-                 "start", "values")  # fmt: skip
+    __slots__ = ("_high", "check", "end", "last", "names", "owner", "refs", "rows", "start",
+                 "targets", "values")  # fmt: skip
 
     def __init__(self, rows: list[TypedRow], key: tuple[Any, ...]) -> None:
         super().__init__([r.tween for r in rows], [r.t_act for r in rows],
@@ -128,7 +128,7 @@ class _Group(Group[TypedRow]):
         self.check = rows[0].check
         self.values: RowsForm = key[4]
         self.refs = [r.ref for r in rows]
-        self.objs = [r.ref() for r in rows] if key[2] else None  # (strong: never collected)
+        self.targets = write_targets(self.refs, strong=key[2])
         write = key[5]
         self.names: list[str] | None = [r.parts[0] for r in rows] if write == "name" else None
         self.owner: Callable[[Any], Any] | None = None
@@ -151,7 +151,7 @@ class _Group(Group[TypedRow]):
             return
         if self.nlive == len(values) and not self.check:
             try:  # the common case: the targets, then one C-level (owner,) setattr loop
-                objs = self.objs if self.objs is not None else map(call, self.refs)
+                objs = self.targets if self.targets is not None else map(call, self.refs)
                 if self.names is not None:
                     consume(map(setattr, objs, self.names, values))
                     return
