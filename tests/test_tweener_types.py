@@ -297,3 +297,33 @@ def test_grouped_rows_hold_their_targets_weakly() -> None:
         assert thing.x == pytest.approx(1.0 + (50.0 + 2 * i + 1 - 1.0) * 0.5)
     tweener.update(1.0)
     assert all(thing.pos == pygame.Vector2(2 * i + 1, 2 * i + 1) for i, thing in enumerate(kept))
+
+
+@pytest.mark.parametrize("props", [{"tint": (250, 10, 200)}, {"size": (1.0, 2.0, 3.5)}])
+def test_a_streamed_write_that_raises_breaks_only_its_row(props: dict[str, Any]) -> None:
+    """Tuples are written from a stream as they are made: a target refusing its write in
+    the middle of a group leaves every other row written, and only its tween is killed."""
+
+    class Picky(Thing):
+        def __setattr__(self, name: str, value: Any) -> None:
+            if name in props and getattr(self, "armed", False):
+                raise RuntimeError(f"{name} refused")
+            super().__setattr__(name, value)
+
+    things: list[Thing] = [Thing() for _ in range(20)]
+    things[7] = picky = Picky()
+    tweener = Tweener(vectorize_from=1)
+    options = {"space": "oklab"} if "tint" in props else {}
+    tweens = [tweener.to(t, props, 1.0, ease="linear", **options) for t in things]
+    twins = [Thing() for _ in things]
+    for twin in twins:  # the general path's values, for comparison
+        tweener.to(twin, props, 1.0, ease="linear", on_update=lambda: None, **options)
+    tweener.update(0.25)
+    assert tweener.stats()["lean_groups"]
+    picky.armed = True  # type: ignore[attr-defined]
+    with pytest.raises(RuntimeError, match="refused"):
+        tweener.update(0.25)
+    assert tweens[7].killed and not any(t.killed for i, t in enumerate(tweens) if i != 7)
+    for i, (thing, twin) in enumerate(zip(things, twins, strict=True)):
+        if i != 7:
+            assert _state(thing, props) == _state(twin, props)

@@ -15,6 +15,7 @@ alpha) are those of CSS Color 4 §12; see :mod:`tweenlib.interpolate.colormix`.
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 from typing import Any, overload
 
 import numpy as np
@@ -150,24 +151,29 @@ def emit_colors(kind: Any, rgba: FloatArray, whole: FloatArray, n: int) -> list[
     >>> emit_colors("hex", rgba, np.floor(rgba + 0.5), 3)
     ['#ff8000']
     """
+    return list(iter_colors(kind, rgba, whole, n))
+
+
+def iter_colors(kind: Any, rgba: FloatArray, whole: FloatArray, n: int) -> Iterator[Any]:
+    """:func:`emit_colors` one colour at a time, each made as it is consumed (the array
+    work is done at the call): an engine writing each value as it comes keeps few new
+    objects alive at once (a list of 10,000 new tuples costs collections of the cyclic GC).
+    """
     if type(kind) is tuple:
         container, ints = kind
         channels = (whole.astype(np.int64) if ints else rgba)[:, :n].T.tolist()
-        values = list(zip(*channels, strict=True))
-        return values if container is tuple else list(map(container, values))
+        values = zip(*channels, strict=True)
+        return values if container is tuple else map(container, values)
     # the channels packed as one int (0xRRGGBBAA, or 0xRRGGBB): a dot product of whole
     # numbers below 2**32, exact in any order of summation
     packed = (whole @ (_PACK_RGBA if n == 4 or kind != "hex" else _PACK_RGB)).astype(np.int64)
     if kind == "hex":  # (the packed int printed as hex digits: one format a colour)
-        return (
-            [f"#{p:08x}" for p in packed.tolist()]
-            if n == 4
-            else [f"#{p:06x}" for p in packed.tolist()]
-        )
+        return map((_HEX8 if n == 4 else _HEX6).format, packed.tolist())
     # pygame.Color reads one 0xRRGGBBAA int faster than four channels
-    return list(map(kind, packed.tolist()))
+    return map(kind, packed.tolist())
 
 
+_HEX8, _HEX6 = "#{:08x}", "#{:06x}"
 _PACK_RGBA = np.array([2.0**24, 2.0**16, 2.0**8, 1.0])
 _PACK_RGB = np.array([2.0**16, 2.0**8, 1.0, 0.0])
 

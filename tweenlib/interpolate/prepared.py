@@ -16,7 +16,9 @@ and converts both ends once and returns a :class:`Prepared`:
   over the rows: a colour's conversion back to sRGB, the rounding of its channels); the
   same function object for every prepared whose rows can share a call, so an engine can
   group them by it. Every built-in type has one; a user type without it takes
-  ``from_columns`` row by row.
+  ``from_columns`` row by row. A builder made by :func:`streaming` also gives its values
+  one at a time (:func:`rows_stream`), which an engine writing each value as it comes
+  uses (the built-in tuples and lists: no list of new tuples for the cyclic GC to visit).
 
 Columns per type: a number is 1 column; a tuple, list or pygame vector one per component
 (the same kind back; ints in give floats); a colour (``space=`` given, a hex string, or a
@@ -52,13 +54,14 @@ An interpolator opts in by having a ``prepare(a, b)`` method that returns a
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from itertools import chain
 from typing import Any, Generic, Protocol, TypeVar, overload, runtime_checkable
 
 import numpy as np
 
 from tweenlib._validate import choice, finite_array
-from tweenlib.interpolate.color import emit_color, emit_colors, read_color
+from tweenlib.interpolate.color import emit_color, iter_colors, read_color
 from tweenlib.interpolate.colormix import (
     HUE_METHODS,
     blend_ends,
@@ -81,10 +84,13 @@ __all__ = [
     "Preparable",
     "Prepared",
     "RowsBuilder",
+    "RowsStream",
     "components_rows",
     "is_numeric",
     "prepare",
     "prepare_color",
+    "rows_stream",
+    "streaming",
     "with_prepare",
 ]
 
@@ -119,6 +125,36 @@ class Prepared(Protocol[ValueT_co]):
 
 #: Values of many blended rows at once: ``(m, width)`` float array in, ``m`` values out.
 RowsBuilder = Callable[[FloatArray], list[Any]]
+
+#: The same values one at a time, each made as it is consumed (the array work done at the
+#: call), or None where the one-call form gives None (a writer's form refusing a block).
+RowsStream = Callable[[FloatArray], "Iterator[Any] | None"]
+
+
+def streaming(stream: RowsStream) -> Callable[[FloatArray], Any]:
+    """The one-call form ``list(stream(block))`` (None stays None), carrying ``stream`` for
+    :func:`rows_stream`. An engine that writes each value as the stream makes it keeps few
+    new objects alive at a time: a list of 10,000 new tuples costs the cyclic garbage
+    collector's collections, measured about 40% of such a frame.
+
+    >>> rows = streaming(lambda block: iter(block[:, 0].tolist()))
+    >>> rows(np.array([[1.0], [2.0]])), list(rows_stream(rows)(np.array([[3.0]])))
+    ([1.0, 2.0], [3.0])
+    """
+
+    def rows(block: FloatArray) -> Any:
+        values = stream(block)
+        return None if values is None else list(values)
+
+    rows.stream = stream  # type: ignore[attr-defined]
+    return rows
+
+
+def rows_stream(rows: Callable[[FloatArray], Any]) -> RowsStream | None:
+    """The streaming form of a rows builder or a writer's whole-array form made by
+    :func:`streaming`, or None (then only the one-call form)."""
+    stream = getattr(rows, "stream", None)
+    return stream if callable(stream) else None
 
 
 @runtime_checkable
@@ -208,6 +244,18 @@ def _number_rows(block: FloatArray) -> list[Any]:
     """A number's rows builder: the floats of the one column."""
     out: list[Any] = block[:, 0].tolist()
     return out
+
+
+def _sequence_rows(container: type) -> RowsBuilder:
+    """Tuples or lists of the columns' floats (``components_rows(container)``'s values,
+    streamed: zipped from the columns' lists)."""
+
+    def stream(block: FloatArray) -> Iterator[Any]:
+        rows = zip(*block.T.tolist(), strict=True)
+        return rows if container is tuple else map(container, rows)
+
+    built: RowsBuilder = streaming(stream)
+    return built
 
 
 def is_numeric(prepared: Prepared[Any]) -> bool:
@@ -305,21 +353,27 @@ class _Color:
 @functools.cache
 def _color_rows(kind: Any, space: str, n: int) -> RowsBuilder:
     """Colours of one kind, space and channel count, many rows at once: the whole-array
-    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike), run
-    :data:`COLOR_BLOCK` rows at a time (the conversion makes a dozen temporaries; blocks
-    keep them in cache, measured faster at 10,000 rows)."""
+    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike),
+    tuples and lists streamed (:func:`streaming`), run :data:`COLOR_BLOCK` rows at a time
+    (the conversion makes a dozen temporaries; blocks keep them in cache, measured 2x
+    faster for OKLab at 10,000 rows)."""
 
-    def convert(block: FloatArray) -> list[Any]:
+    def convert(block: FloatArray) -> Iterator[Any]:
         rgba = blend_result_rows(block, space)
-        return emit_colors(kind, rgba, round_half_up_rows(block, rgba, space), n)
+        return iter_colors(kind, rgba, round_half_up_rows(block, rgba, space), n)
 
-    def rows(block: FloatArray) -> list[Any]:
+    def stream(block: FloatArray) -> Iterator[Any]:
         if len(block) <= COLOR_BLOCK:
             return convert(block)
-        out: list[Any] = []
-        for start in range(0, len(block), COLOR_BLOCK):
-            out += convert(block[start : start + COLOR_BLOCK])
-        return out
+        starts = range(0, len(block), COLOR_BLOCK)
+        return chain.from_iterable(convert(block[i : i + COLOR_BLOCK]) for i in starts)
+
+    if type(kind) is tuple:  # tuples and lists: streamed (the cyclic GC tracks them)
+        built: RowsBuilder = streaming(stream)
+        return built
+
+    def rows(block: FloatArray) -> list[Any]:  # (measured: untracked colours and strings
+        return list(stream(block))  # are written faster from a list)
 
     return rows
 
@@ -454,13 +508,10 @@ def with_prepare(
     return fn
 
 
-#: The rows builders whose values are the columns as numbers (held here, so the bounded
-#: cache cannot make new ones for tuples and lists).
-_NUMERIC_ROWS = frozenset((_number_rows, components_rows(tuple), components_rows(list)))
-_SEQUENCE_ROWS: dict[Any, RowsBuilder] = {
-    tuple: components_rows(tuple),
-    list: components_rows(list),
-}
+#: The rows builders of tuples and lists of numbers (one each, so their rows group), and
+#: those whose values are the columns as numbers.
+_SEQUENCE_ROWS: dict[Any, RowsBuilder] = {tuple: _sequence_rows(tuple), list: _sequence_rows(list)}
+_NUMERIC_ROWS = frozenset((_number_rows, *_SEQUENCE_ROWS.values()))
 
 with_prepare(lerp_number, _Number)
 with_prepare(lerp_sequence, _prepare_sequence)

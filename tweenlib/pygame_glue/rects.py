@@ -11,7 +11,7 @@ value that lands exactly. ``FRect`` (pygame-ce only) keeps floats.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any, TypeVar, overload
 
 import numpy as np
@@ -19,6 +19,7 @@ import numpy.typing as npt
 import pygame
 
 from tweenlib._validate import knob, real
+from tweenlib.interpolate.prepared import streaming
 from tweenlib.typing import FloatArray
 
 __all__ = [
@@ -117,10 +118,11 @@ def round_rect_attribute(value: object) -> object:
     return value
 
 
-def round_rect_rows(block: FloatArray) -> list[Any] | None:
+def _round_rect_stream(block: FloatArray) -> Iterator[Any] | None:
     """:func:`round_rect_attribute` of many values at once, as the Tweener's batch path
-    writes them: an ``(m, 1)`` block gives ints, ``(m, 2)`` int pairs; None for any other
-    width or a value too large or not finite (row by row, the scalar form says why).
+    writes them (streamed; ``round_rect_rows`` is the list): an ``(m, 1)`` block gives
+    ints, ``(m, 2)`` int pairs; None for any other width or a value too large or not finite
+    (row by row, the scalar form says why).
 
     >>> round_rect_rows(np.array([[399.7, -0.5], [2.5, 1.0]]))
     [(400, 0), (3, 1)]
@@ -129,9 +131,13 @@ def round_rect_rows(block: FloatArray) -> list[Any] | None:
         return None
     whole = np.floor(block + 0.5).astype(np.int64)  # (round half up, as math.floor does)
     if block.shape[1] == 1:
-        ints: list[Any] = whole[:, 0].tolist()
-        return ints
-    return list(zip(*whole.T.tolist(), strict=True))
+        ints: list[int] = whole[:, 0].tolist()
+        return iter(ints)
+    return zip(*whole.T.tolist(), strict=True)
+
+
+#: The one-call form of :func:`_round_rect_stream` (a list, or None), carrying the stream.
+round_rect_rows: Callable[[FloatArray], list[Any] | None] = streaming(_round_rect_stream)
 
 
 #: Values beyond pygame's coordinates (and NaN, which compares False) go row by row.

@@ -36,14 +36,14 @@ from __future__ import annotations
 
 import operator
 import weakref
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Iterable
 from itertools import repeat
 from typing import Any
 
 import numpy as np
 
 from tweenlib.interpolate import Prepared
-from tweenlib.interpolate.prepared import is_numeric
+from tweenlib.interpolate.prepared import is_numeric, rows_stream
 from tweenlib.tween._lean import batchable, call, consume, write_targets
 from tweenlib.tween._rowset import Broken, Group, RowSet
 from tweenlib.tween.props import RowsForm, writer_rows
@@ -113,7 +113,7 @@ class _Group(Group[TypedRow]):
     row's own ``put`` (owners that hand out copies)."""
 
     __slots__ = ("_high", "check", "end", "last", "names", "owner", "refs", "rows", "start",
-                 "targets", "values")  # fmt: skip
+                 "stream", "targets", "values")  # fmt: skip
 
     def __init__(self, rows: list[TypedRow], key: tuple[Any, ...]) -> None:
         super().__init__([r.tween for r in rows], [r.t_act for r in rows],
@@ -127,6 +127,7 @@ class _Group(Group[TypedRow]):
         self._high = np.empty_like(self.end)
         self.check = rows[0].check
         self.values: RowsForm = key[4]
+        self.stream = rows_stream(self.values)
         self.refs = [r.ref for r in rows]
         self.targets = write_targets(self.refs, strong=key[2])
         write = key[5]
@@ -142,6 +143,12 @@ class _Group(Group[TypedRow]):
         low = self.start * np.subtract(1.0, e)  # (1 − e)·start + e·end, as ``at``; a fresh
         low += np.multiply(self.end, e, out=self._high)  # array: the values may keep it
         block = low.T
+        if self.stream is not None and self.nlive == len(self.tweens) and not self.check:
+            try:  # the common case: each value written as it is made (see ``streaming``)
+                if self._write_all(self.stream(block)):
+                    return
+            except Exception:
+                pass  # a target is gone or a write raised: below, row by row
         try:
             values = self.values(block)
         except Exception:  # (a user's rows builder) row by row, to isolate the row that raises
@@ -149,19 +156,27 @@ class _Group(Group[TypedRow]):
         if values is None:  # not converted in one call: row by row
             self._set_rows(block.tolist(), fell, broken)
             return
-        if self.nlive == len(values) and not self.check:
-            try:  # the common case: the targets, then one C-level (owner,) setattr loop
-                objs = self.targets if self.targets is not None else map(call, self.refs)
-                if self.names is not None:
-                    consume(map(setattr, objs, self.names, values))
-                    return
-                if self.owner is not None:
-                    owners = map(self.owner, objs)
-                    consume(map(setattr, owners, repeat(self.last), values))
+        if self.stream is None and self.nlive == len(values) and not self.check:
+            try:
+                if self._write_all(values):
                     return
             except Exception:
                 pass  # a target is gone or a write raised: row by row
         self._write_rows(values, fell, broken)
+
+    def _write_all(self, values: Iterable[Any] | None) -> bool:
+        """Every row's value written by one C-level (owner,) ``setattr`` loop; False if the
+        group has no such write or the values are not made in one call."""
+        if values is None:
+            return False
+        objs = self.targets if self.targets is not None else map(call, self.refs)
+        if self.names is not None:
+            consume(map(setattr, objs, self.names, values))
+            return True
+        if self.owner is not None:
+            consume(map(setattr, map(self.owner, objs), repeat(self.last), values))
+            return True
+        return False
 
     def _each_live(self, fell: list[Any]) -> list[tuple[int, TypedRow, Any]]:
         """The live rows with their targets; gone targets fall back to their tweens."""
