@@ -282,13 +282,20 @@ def linear_to_oklab_array(rgb: FloatArray) -> FloatArray:
 
 
 def oklab_to_linear_array(lab: FloatArray) -> FloatArray:
-    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: two matrix products on the
-    channels as rows (``(3, n)``, contiguous for channel rows); a product may sum in another
+    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: two matrix products, on the
+    channels as rows when they are contiguous so (the Tweener's columns), else on the colours
+    as rows (as a matrix product reads them fastest); a product may sum in another
     order than the scalar form, so a result may differ from it in the last bit (rounded
     colours are settled by :func:`~tweenlib.interpolate.colormix.round_half_up_rows`)."""
     c = lab.T
+    if not c.flags.c_contiguous:  # colours as rows (a matrix product copies strided input)
+        lms = lab @ _M2_INV.T
+        cube = lms * lms  # (l·l)·l, as the scalar form
+        cube *= lms
+        out: FloatArray = cube @ _M1_INV.T
+        return out
     lms = _M2_INV @ c.reshape(3, -1)
-    cube = lms * lms  # (l·l)·l, as the scalar form
+    cube = lms * lms
     cube *= lms
     rgb: FloatArray = (_M1_INV @ cube).reshape(c.shape).T
     return rgb
