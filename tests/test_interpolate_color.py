@@ -32,7 +32,12 @@ from tweenlib.interpolate.colormix import (
     wrap_degrees,
 )
 from tweenlib.interpolate.spaces import SPACES as _ALL_SPACES
-from tweenlib.interpolate.spaces import hsv_to_rgb, hsv_to_rgb_array
+from tweenlib.interpolate.spaces import (
+    hsv_to_rgb,
+    hsv_to_rgb_array,
+    oklab_to_linear,
+    oklab_to_linear_array,
+)
 
 channel = st.floats(min_value=0.0, max_value=255.0, allow_nan=False)
 rgb_f = st.tuples(channel, channel, channel)
@@ -492,3 +497,15 @@ def test_hsv_to_rgb_array_is_the_scalar_bit_for_bit(rows: list[tuple[float, ...]
     want = np.array([hsv_to_rgb(*r) for r in rows])
     assert np.array_equal(hsv_to_rgb_array(hsv), want)
     assert np.array_equal(hsv_to_rgb_array(np.ascontiguousarray(hsv.T).T), want)
+
+
+def test_oklab_to_linear_array_in_either_layout_is_the_scalar_to_rounding() -> None:
+    """Colours as rows or channels as rows (the Tweener's), any leading shape."""
+    rng = np.random.default_rng(3)
+    lab = np.column_stack([rng.uniform(0, 1, 200), rng.uniform(-0.4, 0.4, (200, 2))])
+    want = np.array([oklab_to_linear(*row) for row in lab.tolist()])
+    for arr in (lab, np.ascontiguousarray(lab.T).T, lab.reshape(10, 20, 3), lab[0]):
+        got = oklab_to_linear_array(arr)
+        assert got.shape == arr.shape
+        expected = want[: got.size // 3]
+        np.testing.assert_allclose(got.reshape(-1, 3), expected, rtol=1e-14, atol=1e-15)
