@@ -10,9 +10,10 @@ Two evaluation paths (see docs/architecture.md):
 
 - scalar: a Python loop over the rows (few rows; no numpy call);
 - batch: from :data:`BATCH_MIN` rows up, rows with a built-in ease are grouped by ease
-  into arrays, and ``u``, ``e`` and the blend are computed whole-array (the easings' own
-  batch path); only the ``setattr`` stays a Python loop. Both compute ``u / duration`` and
-  the blend with the same IEEE operations, so they agree to the easings' 1e-12.
+  into arrays, and ``u``, ``e`` and the blend are computed whole-array in the group's
+  buffers (the ease's kernel: its array path's formula); only the ``setattr`` stays a loop,
+  one C-level ``map``. Both compute ``u / duration`` and the blend with the same IEEE
+  operations, so they agree to the easings' 1e-12.
 
 The tail, the groups and when they are rebuilt are shared with the typed rows
 (``_rowset``).
