@@ -327,3 +327,22 @@ def test_a_streamed_write_that_raises_breaks_only_its_row(props: dict[str, Any])
     for i, (thing, twin) in enumerate(zip(things, twins, strict=True)):
         if i != 7:
             assert _state(thing, props) == _state(twin, props)
+
+
+def test_only_keys_with_enough_rows_are_grouped() -> None:
+    """A group pays its numpy calls whatever its size: keys (here, easings) with fewer rows
+    than vectorize_from stay on the scalar path, the others are grouped; same values."""
+    tweener = Tweener(vectorize_from=8)
+    pairs = []
+    for ease, count in [("linear", 3), ("out_back", 5), ("in_out_sine", 2), ("out_bounce", 9)]:
+        for i in range(count):
+            fast, slow = Thing(), Thing()
+            props = {"x": 5.0 + i, "pos": (i, -i)}
+            tweener.to(fast, props, 1.0, ease=ease)
+            tweener.to(slow, props, 1.0, ease=ease, on_update=lambda: None)
+            pairs.append((fast, slow, props))
+    for _ in range(3):
+        tweener.update(0.2)
+        assert tweener.stats()["lean_groups"] == 2  # out_bounce: its floats and its vectors
+        for fast, slow, props in pairs:
+            assert _close(_state(fast, props), _state(slow, props))

@@ -4,10 +4,11 @@
 Rows are added to the tail (a Python loop, no numpy call). Between frames :meth:`settle`
 regroups: from ``batch_min`` rows the rows whose ease has an array path are grouped by a
 key the kind of row gives (ease, alive-check, reference kind, and for typed rows the value
-builder) and run whole-array; the rest stay in the tail. Rows added later run in the tail
-until they are a quarter of the groups; rows that fall are masked out, and the groups are
-rebuilt when a quarter of them is dead. A row whose tween left the lean path for another
-reason (a control) is dropped at the next run.
+builder), and each group of at least ``batch_min`` rows runs whole-array; the rest stay in
+the tail. Rows added later run in the tail until they are a quarter of the groups; rows
+that fall are masked out, and the groups are rebuilt when a quarter of them is dead. A
+row whose tween left the lean path for another reason (a control) is dropped at the next
+run.
 """
 
 from __future__ import annotations
@@ -113,6 +114,7 @@ class RowSet(Generic[RowT]):
         self._groups: list[Group[RowT]] = []
         self._left = False
         self._changed = False  # rows added, fallen, broken or left since the last settle
+        self._kept = 0  # rows the last regroup left in the tail (no array path, few of a key)
 
     # what a kind of row provides ---------------------------------------------------------
     def _tween(self, row: RowT) -> Any:
@@ -186,8 +188,10 @@ class RowSet(Generic[RowT]):
             if self._groups:  # few rows left: back to the scalar path
                 self._tail = self._live_rows() + self._tail
                 self._groups = []
+            self._kept = 0
             return
-        if tail * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
+        grown = tail - min(self._kept, tail)  # (rows added since, not those kept there)
+        if grown * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
             by_key: dict[Hashable, list[RowT]] = {}
             scalar: list[RowT] = []
             for r in self._live_rows() + self._tail:
@@ -196,8 +200,13 @@ class RowSet(Generic[RowT]):
                     scalar.append(r)
                 else:
                     by_key.setdefault(key, []).append(r)
-            self._groups = [self._group(rows, key) for key, rows in by_key.items()]
-            self._tail = scalar
+            groups = []
+            for key, rows in by_key.items():
+                if len(rows) < self.batch_min:  # too few to pay the group's numpy calls
+                    scalar += rows
+                else:
+                    groups.append(self._group(rows, key))
+            self._groups, self._tail, self._kept = groups, scalar, len(scalar)
 
     def _live_rows(self) -> list[RowT]:
         return [r for g in self._groups for r in g.live_rows()]
