@@ -242,3 +242,107 @@ def test_a_rows_builder_that_raises_breaks_only_its_row() -> None:
         tweener.update(0.5)
     assert tweens[0].killed and not any(t.killed for t in tweens[1:])
     assert [m.gauge.level for m in meters[1:]] == pytest.approx([7.0] * 5)
+
+
+@pytest.mark.parametrize("delay", [0.0, 3 / 64])
+def test_grouped_rows_end_on_the_frame_the_general_path_ends(delay: float) -> None:
+    """Rows in whole-array groups whose play ends exactly on a frame (u == duration, binary
+    fractions) or just before it hand back to their tweens on that frame: same values and
+    the same frame of completion as the general path (floats, vectors and colours)."""
+    tweener = Tweener(vectorize_from=1)
+    pairs = []
+    for i in range(48):
+        duration = (i % 8 + 1) / 64 + (1e-12 if i % 3 == 0 else 0.0)
+        props = {"x": 10.0 + i, "pos": (float(i), 2.0 * i), "color": (i, 255 - i, 9)}
+        fast, slow = Thing(), Thing()
+        a = tweener.to(fast, props, duration, ease="in_out_cubic", delay=delay)
+        b = tweener.to(slow, props, duration, ease="in_out_cubic", delay=delay,
+                       on_update=lambda: None)  # fmt: skip
+        pairs.append((fast, slow, a, b, props))
+    grouped = 0
+    for _ in range(16):
+        tweener.update(1 / 64)
+        grouped += tweener.stats()["lean_groups"]
+        for fast, slow, a, b, props in pairs:
+            assert a.done == b.done
+            assert _close(_state(fast, props), _state(slow, props))
+            if a.done:
+                assert _state(fast, props) == _state(slow, props)
+    assert grouped  # (the rows did run whole-array)
+
+
+def test_grouped_rows_hold_their_targets_weakly() -> None:
+    """Targets of whole-array groups die when the game drops them (the groups keep no
+    strong reference); the rows of the others are still written, and the dead ones'
+    tweens leave."""
+    import gc
+    import weakref
+
+    tweener = Tweener(vectorize_from=1)
+    things = [Thing() for _ in range(40)]
+    for i, thing in enumerate(things):
+        tweener.to(
+            thing, {"x": 50.0 + i, "pos": (i, i), "color": (0, 0, 255)}, 1.0, ease="in_out_cubic"
+        )  # (half way at 0.5)
+    tweener.update(0.25)
+    assert tweener.stats()["lean_groups"] >= 3
+    gone = [weakref.ref(t) for t in things[::2]]
+    kept = things[1::2]
+    del things, thing
+    gc.collect()
+    assert all(ref() is None for ref in gone)
+    tweener.update(0.25)
+    assert len(tweener) == len(kept)
+    for i, thing in enumerate(kept):
+        assert thing.x == pytest.approx(1.0 + (50.0 + 2 * i + 1 - 1.0) * 0.5)
+    tweener.update(1.0)
+    assert all(thing.pos == pygame.Vector2(2 * i + 1, 2 * i + 1) for i, thing in enumerate(kept))
+
+
+@pytest.mark.parametrize("props", [{"tint": (250, 10, 200)}, {"size": (1.0, 2.0, 3.5)}])
+def test_a_streamed_write_that_raises_breaks_only_its_row(props: dict[str, Any]) -> None:
+    """Tuples are written from a stream as they are made: a target refusing its write in
+    the middle of a group leaves every other row written, and only its tween is killed."""
+
+    class Picky(Thing):
+        def __setattr__(self, name: str, value: Any) -> None:
+            if name in props and getattr(self, "armed", False):
+                raise RuntimeError(f"{name} refused")
+            super().__setattr__(name, value)
+
+    things: list[Thing] = [Thing() for _ in range(20)]
+    things[7] = picky = Picky()
+    tweener = Tweener(vectorize_from=1)
+    options = {"space": "oklab"} if "tint" in props else {}
+    tweens = [tweener.to(t, props, 1.0, ease="linear", **options) for t in things]
+    twins = [Thing() for _ in things]
+    for twin in twins:  # the general path's values, for comparison
+        tweener.to(twin, props, 1.0, ease="linear", on_update=lambda: None, **options)
+    tweener.update(0.25)
+    assert tweener.stats()["lean_groups"]
+    picky.armed = True  # type: ignore[attr-defined]
+    with pytest.raises(RuntimeError, match="refused"):
+        tweener.update(0.25)
+    assert tweens[7].killed and not any(t.killed for i, t in enumerate(tweens) if i != 7)
+    for i, (thing, twin) in enumerate(zip(things, twins, strict=True)):
+        if i != 7:
+            assert _state(thing, props) == _state(twin, props)
+
+
+def test_only_keys_with_enough_rows_are_grouped() -> None:
+    """A group pays its numpy calls whatever its size: keys (here, easings) with fewer rows
+    than vectorize_from stay on the scalar path, the others are grouped; same values."""
+    tweener = Tweener(vectorize_from=8)
+    pairs = []
+    for ease, count in [("linear", 3), ("out_back", 5), ("in_out_sine", 2), ("out_bounce", 9)]:
+        for i in range(count):
+            fast, slow = Thing(), Thing()
+            props = {"x": 5.0 + i, "pos": (i, -i)}
+            tweener.to(fast, props, 1.0, ease=ease)
+            tweener.to(slow, props, 1.0, ease=ease, on_update=lambda: None)
+            pairs.append((fast, slow, props))
+    for _ in range(3):
+        tweener.update(0.2)
+        assert tweener.stats()["lean_groups"] == 2  # out_bounce: its floats and its vectors
+        for fast, slow, props in pairs:
+            assert _close(_state(fast, props), _state(slow, props))

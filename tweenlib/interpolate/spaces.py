@@ -100,6 +100,7 @@ def _inverse(m: Matrix) -> Matrix:
 M1_INV = _inverse(M1)
 M2_INV = _inverse(M2)
 _M1, _M2 = np.array(M1), np.array(M2)
+_M1_INV, _M2_INV = np.array(M1_INV), np.array(M2_INV)
 
 
 def _mul(m: Matrix, x: float, y: float, z: float) -> Triple:
@@ -140,10 +141,15 @@ def decode_array(c: FloatArray) -> FloatArray:
 
 
 def encode_array(c: FloatArray) -> FloatArray:
-    """Array form of :func:`encode`."""
+    """Array form of :func:`encode` (in place on its temporaries: it runs every frame)."""
     a = np.abs(c)
-    enc = np.where(a <= 0.0031308, 12.92 * a, 1.055 * a ** (1.0 / 2.4) - 0.055)
-    return np.copysign(enc, c)
+    enc = np.power(a, 1.0 / 2.4)
+    enc *= 1.055
+    enc -= 0.055
+    low = a <= 0.0031308
+    if low.any():
+        np.multiply(a, 12.92, out=enc, where=low)
+    return np.copysign(enc, c, out=enc)
 
 
 # --- HSV (Smith 1978) -------------------------------------------------------------------
@@ -201,18 +207,35 @@ def rgb_to_hsv_array(rgb: FloatArray) -> FloatArray:
 
 
 def hsv_to_rgb_array(hsv: FloatArray) -> FloatArray:
-    """Array form of :func:`hsv_to_rgb` on ``(..., 3)``."""
-    hue, sat = hsv[..., 0:1], hsv[..., 1:2]
-    h = np.where(hue == hue, hue, 0.0) / 60.0  # (NaN as in the scalar form; inf stays inf)
-    v = hsv[..., 2:3]
-    vs = np.where(sat == sat, v * sat, 0.0)
-    k = _SECTOR_SHIFTS + h
-    if k.size and k.min() >= 0.0 and k.max() < 12.0:  # hues in [0°, 360°]: one turn at most
-        k = np.where(k >= 6.0, k - 6.0, k)  # = k % 6.0 bit for bit here (k − 6 is exact)
+    """Array form of :func:`hsv_to_rgb` on ``(..., 3)``: its operations, in place on one
+    ``(3, ...)`` array of the three channels (``.T``: the channels are contiguous when
+    ``hsv`` is a view of channel rows, as the Tweener's batch path gives it); the result
+    is a ``(..., 3)`` view of that array."""
+    c = hsv.T
+    hue, sat, v = c[0], c[1], c[2]
+    h = hue / 60.0
+    vs = v * sat
+    lo, hi = (float(h.min()), float(h.max())) if h.size else (0.0, 0.0)
+    if lo != lo:  # a missing (NaN) hue, as in the scalar form: any hue, say 0 (inf stays)
+        h = np.where(hue == hue, hue, 0.0) / 60.0
+        lo, hi = float(h.min()), float(h.max())
+    if vs.size and math.isnan(vs.sum()):  # (a reduction: NaN if any is) missing saturation
+        vs = np.where(sat == sat, vs, 0.0)
+    k = _SECTOR_SHIFTS.reshape((3,) + (1,) * h.ndim) + h
+    if 1.0 + lo >= 0.0 and 5.0 + hi < 12.0:
+        # every k in [0, 12) (the least and largest k, as the sums are monotonic): one turn
+        # at most, and k − 6 is exact there, = k % 6.0 bit for bit (k − 0.0 is k)
+        turn = np.greater_equal(k, 6.0, out=np.empty_like(k))  # 0.0 / 1.0
+        turn *= 6.0
+        k -= turn
     else:
         k %= 6.0
-    ramp = np.maximum(np.minimum(np.minimum(k, 4.0 - k), 1.0), 0.0)  # (the scalar _ramp)
-    rgb: FloatArray = v - vs * ramp
+    ramp = np.subtract(4.0, k)  # max(0, min(k, 4 − k, 1)), the scalar _ramp
+    np.minimum(k, ramp, out=ramp)
+    np.minimum(ramp, 1.0, out=ramp)
+    np.maximum(ramp, 0.0, out=ramp)
+    ramp *= vs
+    rgb: FloatArray = np.subtract(v, ramp, out=ramp).T  # v − v·s·ramp
     return rgb
 
 
@@ -259,11 +282,23 @@ def linear_to_oklab_array(rgb: FloatArray) -> FloatArray:
 
 
 def oklab_to_linear_array(lab: FloatArray) -> FloatArray:
-    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: the scalar function itself
-    over the columns (its sums in its order, so every row is the scalar result bit for bit;
-    a matrix product may sum in another order)."""
-    rgb = oklab_to_linear(lab[..., 0], lab[..., 1], lab[..., 2])  # type: ignore[arg-type]
-    return np.stack(rgb, axis=-1)
+    """Array form of :func:`oklab_to_linear` on ``(..., 3)``: two matrix products, on the
+    channels as rows when they are contiguous so (the Tweener's columns), else on the colours
+    as rows (as a matrix product reads them fastest); a product may sum in another
+    order than the scalar form, so a result may differ from it in the last bit (rounded
+    colours are settled by :func:`~tweenlib.interpolate.colormix.round_half_up_rows`)."""
+    c = lab.T
+    if not c.flags.c_contiguous:  # colours as rows (a matrix product copies strided input)
+        lms = lab @ _M2_INV.T
+        cube = lms * lms  # (l·l)·l, as the scalar form
+        cube *= lms
+        out: FloatArray = cube @ _M1_INV.T
+        return out
+    lms = _M2_INV @ c.reshape(3, -1)
+    cube = lms * lms
+    cube *= lms
+    rgb: FloatArray = (_M1_INV @ cube).reshape(c.shape).T
+    return rgb
 
 
 def oklab_to_oklch_array(lab: FloatArray) -> FloatArray:

@@ -10,9 +10,10 @@ Two evaluation paths (see docs/architecture.md):
 
 - scalar: a Python loop over the rows (few rows; no numpy call);
 - batch: from :data:`BATCH_MIN` rows up, rows with a built-in ease are grouped by ease
-  into arrays, and ``u``, ``e`` and the blend are computed whole-array (the easings' own
-  batch path); only the ``setattr`` stays a Python loop. Both compute ``u / duration`` and
-  the blend with the same IEEE operations, so they agree to the easings' 1e-12.
+  into arrays, and ``u``, ``e`` and the blend are computed whole-array in the group's
+  buffers (the ease's kernel: its array path's formula); only the ``setattr`` stays a loop,
+  one C-level ``map``. Both compute ``u / duration`` and the blend with the same IEEE
+  operations, so they agree to the easings' 1e-12.
 
 The tail, the groups and when they are rebuilt are shared with the typed rows
 (``_rowset``).
@@ -25,6 +26,7 @@ from __future__ import annotations
 
 import collections
 import functools
+import operator
 import weakref
 from collections.abc import Callable
 from typing import Any
@@ -34,16 +36,37 @@ import numpy as np
 from tweenlib.easing import is_builtin
 from tweenlib.tween._rowset import Broken, Group, RowSet
 
-__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "consume"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume", "write_targets"]
 
-#: Rows from which the batch path is used.
-BATCH_MIN = 256
+#: Rows from which the batch path is used (measured: the two paths cost the same near 64
+#: rows, the batch path 0.8x the scalar loop at 100 and 0.6x at 256).
+BATCH_MIN = 64
 
 Row = tuple[Any, ...]
 
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
 consume: Callable[[Any], Any] = functools.partial(collections.deque, maxlen=0)
+
+#: ``call(f)`` is ``f()``: ``map(call, refs)`` calls weak references in C (Python 3.11+;
+#: on 3.10 the same through a method caller).
+call: Callable[[Callable[[], Any]], Any] = getattr(
+    operator, "call", operator.methodcaller("__call__")
+)
+
+
+def write_targets(refs: list[Callable[[], Any]], strong: bool) -> list[Any] | None:
+    """What a group's C-level write loop writes to, fixed when the group is built: the
+    objects themselves for targets held strongly (never collected), else weak proxies of
+    them (a write through a proxy is one call, not a reference call and a write; a target
+    gone since raises ``ReferenceError`` there and the group goes row by row, where its
+    reference says it is gone); None if a target is gone already."""
+    objs = [r() for r in refs]
+    if strong:
+        return objs
+    if any(obj is None for obj in objs):
+        return None
+    return [weakref.proxy(obj) for obj in objs]
 
 
 def batchable(ease: Callable[[float], float]) -> bool:
@@ -58,27 +81,27 @@ class _Group(Group[Row]):
     strongly by their tween anyway; their group keeps the objects themselves, so the
     per-frame write is the same one C-level ``setattr`` loop as for weak references."""
 
-    __slots__ = ("a", "b", "check", "dur", "ease", "names", "objs", "refs", "t_act")
+    __slots__ = ("_high", "_low", "a", "b", "check", "names", "refs", "targets")
 
     def __init__(self, rows: list[Row], strong: bool) -> None:
-        super().__init__([r[0] for r in rows])
+        super().__init__([r[0] for r in rows], [r[3] for r in rows], [r[4] for r in rows],
+                         rows[0][7])  # fmt: skip
         self.refs = [r[1] for r in rows]
-        self.objs = [r[1]() for r in rows] if strong else None  # (strong: never collected)
+        self.targets = write_targets(self.refs, strong)
         self.names = [r[2] for r in rows]
-        self.t_act = np.array([r[3] for r in rows])
-        self.dur = np.array([r[4] for r in rows])
         self.a = np.array([r[5] for r in rows])
         self.b = np.array([r[6] for r in rows])
-        self.ease = rows[0][7]
+        self._low, self._high = np.empty(len(rows)), np.empty(len(rows))
         self.check = rows[0][8]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
-        e = self.ease(self.knobs(now, self.t_act, self.dur, fell))
-        vals = ((1.0 - e) * self.a + e * self.b).tolist()
+        e = self.eased(now, fell)
+        low = np.subtract(1.0, e, out=self._low)  # (1 − e)·a + e·b, as the scalar path
+        low *= self.a
+        vals = np.add(low, np.multiply(e, self.b, out=self._high), out=low).tolist()
         if self.nlive == len(vals) and not self.check:
-            try:  # the common case: the targets, then one C-level setattr loop
-                # (a comprehension calls weak references faster than a map on 3.11+)
-                objs = self.objs if self.objs is not None else [r() for r in self.refs]
+            try:  # the common case: one C-level setattr loop
+                objs = self.targets if self.targets is not None else map(call, self.refs)
                 consume(map(setattr, objs, self.names, vals))
                 return
             except Exception:
