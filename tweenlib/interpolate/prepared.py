@@ -53,21 +53,23 @@ An interpolator opts in by having a ``prepare(a, b)`` method that returns a
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable, Iterator, Sequence
-from itertools import chain
-from typing import Any, Generic, Protocol, TypeVar, overload, runtime_checkable
+from typing import Any, TypeVar, overload
 
 import numpy as np
 
-from tweenlib._validate import choice, finite_array
-from tweenlib.interpolate.color import emit_color, iter_colors, read_color
-from tweenlib.interpolate.colormix import (
-    HUE_METHODS,
-    blend_ends,
-    blend_result,
-    blend_result_rows,
-    round_half_up_rows,
+from tweenlib._validate import finite_array
+from tweenlib.interpolate.prepared_color import COLOR_BLOCK, prepare_color
+from tweenlib.interpolate.protocol import (
+    BuildsRows,
+    Components,
+    Preparable,
+    Prepared,
+    RowsBuilder,
+    RowsStream,
+    components_rows,
+    rows_stream,
+    streaming,
 )
 from tweenlib.interpolate.registry import (
     interpolator_for,
@@ -75,10 +77,12 @@ from tweenlib.interpolate.registry import (
     lerp_number,
     lerp_sequence,
 )
-from tweenlib.interpolate.spaces import SPACES
-from tweenlib.typing import ColorLike, FloatArray
+from tweenlib.typing import FloatArray
 
+# (the protocol and the colours have modules of their own; their names are here too, the
+# one place a user imports the prepared interpolators from)
 __all__ = [
+    "COLOR_BLOCK",
     "BuildsRows",
     "Components",
     "Preparable",
@@ -94,150 +98,10 @@ __all__ = [
     "with_prepare",
 ]
 
-_REALS = (int, float, np.integer, np.floating)
-
-#: The type of the values a :class:`Prepared` gives (that of the start value).
-ValueT_co = TypeVar("ValueT_co", covariant=True)
 #: The type of a start value.
 V = TypeVar("V")
 
-
-@runtime_checkable
-class Prepared(Protocol[ValueT_co]):
-    """Two ends ready to blend (see the module docstring for the exact semantics);
-    ``Prepared[float]`` gives floats, ``Prepared[Vector2]`` vectors."""
-
-    #: Number of float columns, or None when the value has no column form.
-    width: int | None
-    #: The start as ``width`` floats in the space where the blend is a plain lerp, or None.
-    start_columns: tuple[float, ...] | None
-    #: The end likewise.
-    end_columns: tuple[float, ...] | None
-
-    def at(self, t: float) -> ValueT_co:
-        """The value at eased knob ``t``; exactly the start at 0.0 and the end at 1.0."""
-        ...
-
-    def from_columns(self, row: Sequence[float]) -> ValueT_co:
-        """A blended row of ``width`` columns as a value of the start's type."""
-        ...
-
-
-#: Values of many blended rows at once: ``(m, width)`` float array in, ``m`` values out.
-RowsBuilder = Callable[[FloatArray], list[Any]]
-
-#: The same values one at a time, each made as it is consumed (the array work done at the
-#: call), or None where the one-call form gives None (a writer's form refusing a block).
-RowsStream = Callable[[FloatArray], "Iterator[Any] | None"]
-
-
-def streaming(stream: RowsStream) -> Callable[[FloatArray], Any]:
-    """The one-call form ``list(stream(block))`` (None stays None), carrying ``stream`` for
-    :func:`rows_stream`. An engine that writes each value as the stream makes it keeps few
-    new objects alive at a time: a list of 10,000 new tuples costs the cyclic garbage
-    collector's collections, measured about 40% of such a frame.
-
-    >>> rows = streaming(lambda block: iter(block[:, 0].tolist()))
-    >>> rows(np.array([[1.0], [2.0]])), list(rows_stream(rows)(np.array([[3.0]])))
-    ([1.0, 2.0], [3.0])
-    """
-
-    def rows(block: FloatArray) -> Any:
-        values = stream(block)
-        return None if values is None else list(values)
-
-    rows.stream = stream  # type: ignore[attr-defined]
-    return rows
-
-
-def rows_stream(rows: Callable[[FloatArray], Any]) -> RowsStream | None:
-    """The streaming form of a rows builder or a writer's whole-array form made by
-    :func:`streaming`, or None (then only the one-call form)."""
-    stream = getattr(rows, "stream", None)
-    return stream if callable(stream) else None
-
-
-@runtime_checkable
-class BuildsRows(Protocol):
-    """A :class:`Prepared` that builds the values of many rows in one call (the batch path)."""
-
-    #: ``rows_builder(block)[i] == from_columns(block[i])`` for an ``(m, width)`` block.
-    rows_builder: RowsBuilder
-
-
-@runtime_checkable
-class Preparable(Protocol):
-    """An interpolator that can prepare two ends (the fast path): ``prepare(a, b)``."""
-
-    def prepare(self, a: Any, b: Any, /) -> Prepared[Any]: ...
-
-
-class Components(Generic[V]):
-    """A value made of floats: ``at(t)`` is ``build([(1 - t)·x + t·y, ...])`` over the
-    columns, ``from_columns(row)`` is ``build(row)``; ``at(0.0)``/``at(1.0)`` give ``a``/``b``.
-
-    ``build`` takes a list of floats. The columns must be finite (the caller checks them).
-    ``rows_builder`` (optional) builds many rows at once (:class:`BuildsRows`); it must give
-    what ``build`` gives.
-
-    >>> p = Components((0, 0), (2, 4), (0.0, 0.0), (2.0, 4.0), tuple)
-    >>> p.at(0.5), p.at(0.0), p.from_columns([1.0, 1.0])
-    ((1.0, 2.0), (0, 0), (1.0, 1.0))
-    """
-
-    __slots__ = ("_a", "_b", "_build", "_pairs", "end_columns", "rows_builder", "start_columns",
-                 "width")  # fmt: skip
-
-    def __init__(
-        self,
-        a: V,
-        b: V,
-        start_columns: Sequence[float],
-        end_columns: Sequence[float],
-        build: Callable[[list[float]], V],
-        rows_builder: RowsBuilder | None = None,
-    ) -> None:
-        self._a, self._b, self._build = a, b, build
-        #: ``build`` of every row (:func:`components_rows`) unless a faster one is given
-        self.rows_builder: RowsBuilder = rows_builder or components_rows(build)
-        self.start_columns: tuple[float, ...] | None = tuple(map(float, start_columns))
-        self.end_columns: tuple[float, ...] | None = tuple(map(float, end_columns))
-        if len(self.start_columns) != len(self.end_columns):
-            raise ValueError(
-                f"start_columns and end_columns must have one length, got "
-                f"{len(self.start_columns)} and {len(self.end_columns)}"
-            )
-        self.width: int | None = len(self.start_columns)
-        self._pairs = tuple(zip(self.start_columns, self.end_columns, strict=True))
-
-    def at(self, t: float) -> V:
-        if t == 0.0:
-            return self._a
-        if t == 1.0:
-            return self._b
-        s = 1.0 - t
-        return self._build([s * x + t * y for x, y in self._pairs])
-
-    def from_columns(self, row: Sequence[float]) -> V:
-        return self._build([float(c) for c in row])
-
-    @property
-    def build(self) -> Callable[[list[float]], V]:
-        """The value's builder from a list of column floats (the same for every
-        ``Components`` of one type: a batch builds many values with one ``map``)."""
-        return self._build
-
-
-@functools.lru_cache(maxsize=1024)
-def components_rows(build: Callable[[list[float]], Any]) -> RowsBuilder:
-    """The rows builder of :class:`Components` with ``build``: ``build`` of each row as a
-    list of floats (one function a ``build``, so rows of one type group together; the cache
-    is bounded, since a ``prepare`` may make a new ``build`` every call)."""
-
-    def rows(block: FloatArray) -> list[Any]:
-        return list(map(build, block.tolist()))
-
-    return rows
+_REALS = (int, float, np.integer, np.floating)
 
 
 def _number_rows(block: FloatArray) -> list[Any]:
@@ -318,70 +182,6 @@ class _Call:
         raise TypeError(f"{self._fn!r} has no column form (width is None); use at(t)")
 
 
-class _Color:
-    """Two colours in their blending columns (:func:`blend_ends`); see :func:`prepare_color`."""
-
-    __slots__ = ("_a", "_b", "_kind", "_n", "_space", "end_columns", "rows_builder",
-                 "start_columns", "width")  # fmt: skip
-
-    def __init__(self, a: Any, b: Any, space: str, hue: str) -> None:
-        ca, alpha_a, self._kind = read_color("a", a)
-        cb, alpha_b, _ = read_color("b", b)
-        self._a, self._b, self._space = a, b, space
-        self._n = 4 if alpha_a or alpha_b else 3  # as lerp_color: one shape throughout
-        self.rows_builder: RowsBuilder = _color_rows(self._kind, space, self._n)
-        x, y = blend_ends(ca, cb, space, hue)
-        self.width: int | None = 4
-        self.start_columns: tuple[float, ...] | None = x
-        self.end_columns: tuple[float, ...] | None = y
-
-    def at(self, t: float) -> Any:
-        if t == 0.0:
-            return self._a
-        if t == 1.0:
-            return self._b
-        x, y, s = self.start_columns, self.end_columns, 1.0 - t
-        assert x is not None and y is not None
-        row = (s * x[0] + t * y[0], s * x[1] + t * y[1], s * x[2] + t * y[2], s * x[3] + t * y[3])
-        return emit_color(self._kind, blend_result(row, self._space), self._n)
-
-    def from_columns(self, row: Sequence[float]) -> Any:
-        r = (float(row[0]), float(row[1]), float(row[2]), float(row[3]))
-        return emit_color(self._kind, blend_result(r, self._space), self._n)
-
-
-@functools.cache
-def _color_rows(kind: Any, space: str, n: int) -> RowsBuilder:
-    """Colours of one kind, space and channel count, many rows at once: the whole-array
-    twins of ``blend_result`` and ``emit_color`` (the same channels, rounded alike),
-    tuples and lists streamed (:func:`streaming`), run :data:`COLOR_BLOCK` rows at a time
-    (the conversion makes a dozen temporaries; blocks keep them in cache, measured 2x
-    faster for OKLab at 10,000 rows)."""
-
-    def convert(block: FloatArray) -> Iterator[Any]:
-        rgba = blend_result_rows(block, space)
-        return iter_colors(kind, rgba, round_half_up_rows(block, rgba, space), n)
-
-    def stream(block: FloatArray) -> Iterator[Any]:
-        if len(block) <= COLOR_BLOCK:
-            return convert(block)
-        starts = range(0, len(block), COLOR_BLOCK)
-        return chain.from_iterable(convert(block[i : i + COLOR_BLOCK]) for i in starts)
-
-    if type(kind) is tuple:  # tuples and lists: streamed (the cyclic GC tracks them)
-        built: RowsBuilder = streaming(stream)
-        return built
-
-    def rows(block: FloatArray) -> list[Any]:  # (measured: untracked colours and strings
-        return list(stream(block))  # are written faster from a list)
-
-    return rows
-
-
-#: Rows a colour rows builder converts in one pass (see :func:`_color_rows`).
-COLOR_BLOCK = 4096
-
-
 class _Array:
     """Arrays of one shape: ``(1 - t)·a + t·b`` on the checked float arrays; no columns."""
 
@@ -413,20 +213,6 @@ def _prepare_sequence(a: Any, b: Any) -> Prepared[Any]:
         build: Callable[[list[float]], Any] = tuple if isinstance(a, tuple) else list
         return Components(a, b, a, b, build, _SEQUENCE_ROWS[build])
     return _Call(lerp_sequence, a, b)  # nested values: each component its own interpolator
-
-
-def prepare_color(a: V, b: ColorLike, space: str = "hsv", hue: str = "shorter") -> Prepared[V]:
-    """Prepare a :func:`lerp_color` blend: 4 columns ``(c0, c1, c2, alpha)`` (see the module
-    docstring); ``at(t)`` equals ``lerp_color(a, b, t, space, hue)`` bit for bit inside
-    (0, 1), and gives ``a`` / ``b`` themselves at 0 and 1.
-
-    >>> p = prepare_color("#ff0000", "#0000ff")
-    >>> p.at(0.5), p.start_columns, p.end_columns
-    ('#ff00ff', (0.0, 1.0, 1.0, 1.0), (-120.0, 1.0, 1.0, 1.0))
-    """
-    choice("space", space, SPACES)
-    choice("hue", hue, HUE_METHODS)
-    return _Color(a, b, space, hue)
 
 
 def _by_interpolator(fn: Any, a: Any, b: Any) -> Prepared[Any]:
