@@ -14,7 +14,7 @@ from tests.strategies import far_points, unit
 from tweenlib.curves._deboor import (
     basis_batch,
     bezier_controls,
-    de_boor_batch,
+    de_boor_scalar,
     insert_knot,
     nonempty_spans,
 )
@@ -233,7 +233,8 @@ def test_points_of_any_dimension() -> None:
     three = BSpline(pts)
     kv = three.knot_vector
     x = np.linspace(3, 6, 7)
-    np.testing.assert_allclose(three.de_boor(x), de_boor_batch(kv, pts, 3, 5, x), rtol=1e-15)
+    rows = [de_boor_scalar(kv.tolist(), pts.tolist(), 3, 5, xi) for xi in x.tolist()]
+    np.testing.assert_allclose(three.de_boor(x), rows, rtol=1e-12)
     assert basis_batch(kv, 6, 3, 5, x).shape == (7, 6)
     assert bezier_controls(kv, pts, 3, nonempty_spans(kv, 6, 3)).shape == (3, 4, 3)
 

@@ -127,15 +127,23 @@ def test_default_times_are_the_knot_indices() -> None:
 @given(
     st.lists(st.floats(1e-6, 100.0), min_size=1, max_size=30),
     st.lists(st.floats(0.0, 1.0), min_size=1, max_size=50),
+    st.sampled_from([0.0, -3.7, 1e6]),
 )
-def test_time_lookup_matches_a_binary_search(steps: list[float], fracs: list[float]) -> None:
-    """The grid lookup finds the same segment as searchsorted, for uneven times and knots."""
-    T = np.concatenate([[0.0], np.cumsum(steps)])
+def test_time_lookup_matches_a_binary_search(
+    steps: list[float], fracs: list[float], t0: float
+) -> None:
+    """The grid lookup finds the same segment as searchsorted, for uneven times and knots,
+    at every knot and one ulp either side of it (where a cell's start rounds)."""
+    T = t0 + np.concatenate([[0.0], np.cumsum(steps)])
     keys = KeyTimes("times", T, T.size)
-    x = np.concatenate([T, T[0] + np.array(fracs) * (T[-1] - T[0])])
+    near = np.clip(
+        np.concatenate([np.nextafter(T, -np.inf), np.nextafter(T, np.inf)]), T[0], T[-1]
+    )
+    x = np.concatenate([T, near, T[0] + np.array(fracs) * (T[-1] - T[0])])
     idx, u = keys.locate_batch(x)
     ref = np.clip(np.searchsorted(T, x, side="right") - 1, 0, T.size - 2)
     assert (idx == ref).all()
+    assert ((u >= 0.0) & (u <= 1.0)).all()
     for xi, i, ui in zip(x.tolist(), idx.tolist(), u.tolist(), strict=True):
         assert keys.locate(xi) == (i, ui)
 

@@ -35,7 +35,6 @@ __all__ = [
     "check_domain_scalar",
     "check_knots",
     "clamped_knots",
-    "de_boor_batch",
     "de_boor_scalar",
     "insert_knot",
     "nonempty_spans",
@@ -117,38 +116,24 @@ def _span_batch(knots: FloatArray, p: int, last: int, x: FloatArray) -> IntArray
     return np.asarray(np.clip(j, p, last), dtype=np.intp)
 
 
-def de_boor_batch(
-    knots: FloatArray, ctrl: FloatArray, p: int, last: int, x: FloatArray
-) -> FloatArray:
-    """``C(x)`` for an array ``x`` of shape ``(m,)``: ``(m, dim)`` (:class:`DeBoor`).
-
-    >>> de_boor_batch(np.array([0.0, 0, 1, 1]), np.array([[0.0], [2.0]]), 1, 1,
-    ...               np.array([0.25, 1.0])).tolist()
-    [[0.5], [2.0]]
-    """
-    return DeBoor(knots, ctrl, p, last).batch(x)
-
-
 class DeBoor:
     """De Boor's recursion on one knot vector and control polygon, prepared once.
 
     Per span ``j`` the weights' knots are fixed: ``α = (x − lo)·inv`` with
     ``lo = t_{j−p+i}`` and ``inv = 1 / (t_{j+i+1−r} − lo)`` for each step ``(r, i)``, so
-    both paths store ``(lo, inv)`` per span. The scalar path runs one generated function
-    per degree and dimension (the recursion unrolled; a loop costs several times more)
-    on the span's flat tuples; the batch path runs the same steps on blocks of
-    ``BLOCK`` parameters with reused buffers. Both are the recursion of
-    :func:`de_boor_scalar`, in the same order.
+    they are stored per span, as flat tuples of Python floats with the span's control
+    points; one generated function per degree and dimension runs the recursion unrolled
+    (a loop costs several times more). Arrays of parameters are not evaluated here: the
+    spline's pieces are the same polynomials and cost a fraction of the recursion's
+    passes (:meth:`tweenlib.curves.bspline.BSpline.de_boor`).
     """
 
     __slots__ = (
         "_ctrl",
         "_fn",
-        "_inv",
         "_knots",
         "_kv",
         "_last",
-        "_lo",
         "_n",
         "_p",
         "_rows",
@@ -165,7 +150,6 @@ class DeBoor:
         lo, hi = knots[lo_idx], knots[hi_idx]
         with np.errstate(divide="ignore", invalid="ignore"):
             inv = np.where(hi > lo, 1.0 / (hi - lo), 0.0)  # spans outside [p, last] unused
-        self._lo, self._inv = np.ascontiguousarray(lo), np.ascontiguousarray(inv)
         n, dim = self._ctrl.shape
         self._n = n
         lo_l, inv_l = lo.tolist(), inv.tolist()  # Python floats: no numpy on the scalar path
@@ -189,48 +173,6 @@ class DeBoor:
         j = _span_scalar(self._knots, self._p, self._last, x)
         out: tuple[float, ...] = self._fn(x, self._spans[j], self._rows[j])
         return out
-
-    def batch(self, x: FloatArray) -> FloatArray:
-        """``C(x)`` for a flat array ``x``: ``(m, dim)``."""
-        p, ctrl = self._p, self._ctrl
-        x = check_domain_batch(self._kv, p, len(ctrl), x)
-        m, dim = x.shape[0], ctrl.shape[1]
-        out = np.empty((dim, m))
-        step = max(1, min(BLOCK, m))
-        n_steps = self._lo.shape[1]
-        a = np.empty((n_steps, step))
-        d = np.empty((p + 1, dim, step))
-        tmp = np.empty(step)
-        cols = [np.ascontiguousarray(ctrl[:, k]) for k in range(dim)]
-        for start in range(0, m, step):
-            stop = min(start + step, m)
-            k = stop - start
-            xb = x[start:stop]
-            j = np.searchsorted(self._kv, xb, side="right") - 1
-            np.clip(j, p, self._last, out=j)
-            for w in range(n_steps):  # α of every step, shared by all coordinates
-                aw = a[w, :k]
-                self._lo[:, w].take(j, out=aw)
-                np.subtract(xb, aw, out=aw)
-                aw *= self._inv[:, w].take(j, out=tmp[:k])
-            for i in range(p + 1):
-                rows = j - (p - i)
-                for c in range(dim):
-                    cols[c].take(rows, out=d[i, c, :k])
-            w = 0
-            for r in range(1, p + 1):
-                for i in range(p, r - 1, -1):  # d_i = d_{i−1} + α (d_i − d_{i−1})
-                    di, dl = d[i, :, :k], d[i - 1, :, :k]
-                    di -= dl
-                    di *= a[w, :k]
-                    di += dl
-                    w += 1
-            out[:, start:stop] = d[p, :, :k]
-        return np.ascontiguousarray(out.T)
-
-
-#: Parameters a block of :meth:`DeBoor.batch`.
-BLOCK = 4096
 
 
 @lru_cache(maxsize=32)

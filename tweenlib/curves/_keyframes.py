@@ -27,6 +27,7 @@ import numpy.typing as npt
 
 from tweenlib._validate import END_DUST, finite_array, real
 from tweenlib.curves._input import read_only
+from tweenlib.curves._poly import IntArray
 from tweenlib.typing import FloatArray
 
 __all__ = ["KeyTimes", "Keyframed"]
@@ -75,15 +76,18 @@ class KeyTimes:
         self._hlist: list[float] = steps.tolist()
         self._n = count - 1
         self.closed = bool(closed)
-        # the grid of _segments_of: GRID cells a segment; next[i] = times[i + 1], +inf last
-        cells = GRID * self._n
-        self._scale = cells / (self._list[-1] - self._list[0])
-        starts = self._list[0] + np.arange(cells + 1) / self._scale
-        first = np.clip(np.searchsorted(arr, starts, side="right") - 1, 0, self._n - 1)
-        self._first = first.astype(np.intp)
+        # the grid of locate_in_range: GRID cells a segment; next[i] = times[i + 1], +inf last
+        lo, hi = self._list[0], self._list[-1]
+        self._scale = GRID * self._n / (hi - lo)
+        # Each inner time's cell by the very float operations the query runs: they are
+        # monotone in x, so a time in a lower cell than x's is <= x and one in a higher cell
+        # is > x. A cell's start segment counts the times in the cells below it; those in
+        # its own (at most _hops) are stepped over one at a time.
+        inner = ((arr[1:-1] - lo) * self._scale).astype(np.intp)
+        top = int((hi - lo) * self._scale)  # the cell of hi, the highest
+        self._first = np.searchsorted(inner, np.arange(top + 1), side="left").astype(np.intp)
         self._next = np.append(arr[1:-1], np.inf)
-        ends = np.clip(np.searchsorted(arr, starts[1:], side="right") - 1, 0, self._n - 1)
-        self._hops = int((ends - first[:-1]).max(initial=0)) + 1  # knots a cell can hold, + 1
+        self._hops = int(np.bincount(inner).max()) if inner.size else 0
 
     @classmethod
     def uniform(cls, count: int, closed: bool = False) -> KeyTimes:
@@ -151,24 +155,32 @@ class KeyTimes:
                 if bad.any():
                     raise ValueError(f"time must be in [{lo!r}, {hi!r}], got {float(x[bad][0])!r}")
                 x = np.clip(x, lo, hi)
-        idx = self._segments_of(x)
-        u: FloatArray = (x - self._arr[idx]) / self._h[idx]
+        return self.locate_in_range(x)
+
+    def locate_in_range(self, x: FloatArray) -> tuple[IntArray, FloatArray]:
+        """``(segments, local_u)`` of a flat array of times already in ``[τ_0, τ_n]`` (no
+        check): :meth:`locate_into` new arrays."""
+        idx, u = np.empty(x.shape, dtype=np.intp), np.empty(x.shape)
+        self.locate_into(x, idx, u)
         return idx, u
 
-    def _segments_of(self, x: FloatArray) -> Any:
-        """Segment of each time in range: a uniform grid over the span names the segment at
-        each cell's start, then at most ``_hops`` steps forward (measured: 3× faster than
-        ``searchsorted`` for 1e5 times)."""
+    def locate_into(self, x: FloatArray, idx: IntArray, u: FloatArray) -> None:
+        """:meth:`locate_in_range` into ``idx`` and ``u`` (a
+        :data:`~tweenlib.curves._poly.Locate`): a uniform grid over the span names the
+        segment at each cell's start, then at most ``_hops`` steps forward (measured: 3×
+        faster than ``searchsorted`` for 1e5 times, which branches unpredictably on random
+        ones)."""
         cell = ((x - self._list[0]) * self._scale).astype(np.intp)
-        np.clip(cell, 0, self._first.size - 1, out=cell)
-        idx = self._first[cell]
+        self._first.take(cell, out=idx, mode="clip")
         nxt = self._next
         for _ in range(self._hops):
-            step = x >= nxt[idx]
+            step = x >= nxt.take(idx)
             if not step.any():
                 break
             idx += step
-        return idx
+        self._arr.take(idx, out=u)
+        np.subtract(x, u, out=u)
+        u /= self._h.take(idx)
 
     def time(self, spline_t: Any) -> Any:
         """The time of a ``spline_t`` (inverse map; the range is checked by the spline)."""

@@ -26,10 +26,13 @@ from math import comb
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib.typing import FloatArray
 
 __all__ = [
+    "IntArray",
+    "Locate",
     "PiecewisePoly",
     "bezier_from_power",
     "derivative",
@@ -39,6 +42,12 @@ __all__ = [
 
 #: Parameters a block of :meth:`PiecewisePoly.batch_at` (its buffers stay in L1/L2 cache).
 BLOCK = 8192
+
+#: Segment index arrays.
+IntArray = npt.NDArray[np.intp]
+
+#: Fills a block's segment indices and local parameters: ``locate(t, segments_out, u_out)``.
+Locate = Callable[[FloatArray, IntArray, FloatArray], None]
 
 #: A generated scalar evaluator: flat coefficient tuple and local u -> point tuple.
 ScalarEval = Callable[[tuple[float, ...], float], tuple[float, ...]]
@@ -175,14 +184,33 @@ class PiecewisePoly:
         return self.fns[order](self.flats[order][i], u)
 
     def batch_at(self, order: int, t: FloatArray, may_end: bool) -> FloatArray:
-        """:meth:`batch` at spline parameters ``t`` (flat float64, already in [0, n_seg]),
-        located block by block: shape ``(m, dim)``, a transposed ``(dim, m)`` block.
+        """:meth:`batch_located` at spline parameters ``t`` (flat float64, already in
+        ``[0, n_seg]``): segment ``⌊t⌋``, the last one for ``t == n_seg``. ``may_end`` is
+        False when no ``t`` is ``n_seg`` (the exact-end-point snap is then skipped).
+        """
+        last = self.n_seg - 1
+
+        def by_spline_t(tb: FloatArray, ib: IntArray, ub: FloatArray) -> None:
+            np.copyto(ib, tb, casting="unsafe")  # truncation: the floor for t >= 0
+            if may_end:
+                np.minimum(ib, last, out=ib)
+            np.subtract(tb, ib, out=ub)
+
+        at_end = t >= self.n_seg if may_end and order == 0 else None
+        return self.batch_located(order, t, by_spline_t, at_end)
+
+    def batch_located(
+        self, order: int, t: FloatArray, locate: Locate, at_end: Any = None
+    ) -> FloatArray:
+        """:meth:`batch` at parameters ``t`` of any kind, located block by block by
+        ``locate(t_block, segments_out, u_out)``: shape ``(m, dim)``, a transposed
+        ``(dim, m)`` block. ``at_end``, if given, marks the parameters at the end of the
+        last segment, which get its exact end point.
 
         Measured (fresh process, 1e5 points): whole-array locating and Horner make ~4 MB of
         temporaries a call, each above the allocator's mmap threshold, so every call pays
-        their page faults; blocks of ``BLOCK`` parameters reuse three small buffers that
-        stay in cache, and only the result is large. ``may_end`` is False when no ``t`` is
-        ``n_seg`` (the exact-end-point snap is then skipped).
+        their page faults; blocks of ``BLOCK`` parameters reuse small buffers that stay in
+        cache, and only the result is large.
         """
         m = t.shape[0]
         if order >= len(self.coefs):
@@ -192,16 +220,12 @@ class PiecewisePoly:
         idx = np.empty(step, dtype=np.intp)
         u = np.empty(step)
         tmp = np.empty(step)
-        last = self.n_seg - 1
         cols = self.cols[order]
         for start in range(0, m, step):
             stop = min(start + step, m)
             k = stop - start
-            tb, ib, ub, tm = t[start:stop], idx[:k], u[:k], tmp[:k]
-            np.copyto(ib, tb, casting="unsafe")  # truncation: the floor for t >= 0
-            if may_end:
-                np.minimum(ib, last, out=ib)
-            np.subtract(tb, ib, out=ub)
+            ib, ub, tm = idx[:k], u[:k], tmp[:k]
+            locate(t[start:stop], ib, ub)
             for d, cd in enumerate(cols):  # the Horner steps of :meth:`batch`, in place
                 acc = block[d, start:stop]
                 cd[-1].take(ib, out=acc, mode="wrap")
@@ -209,10 +233,8 @@ class PiecewisePoly:
                     acc *= ub
                     acc += ck.take(ib, out=tm, mode="wrap")
         out: FloatArray = block.T
-        if order == 0 and may_end:
-            hit = t >= self.n_seg
-            if hit.any():
-                out[hit] = self.ends[last]
+        if at_end is not None and at_end.any():
+            out[at_end] = self.ends[-1]
         return out
 
     def batch(self, order: int, idx: Any, u: FloatArray, ends: bool = True) -> FloatArray:

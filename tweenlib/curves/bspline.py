@@ -21,7 +21,6 @@ The maths runs in the pure layer :mod:`tweenlib.curves._deboor` (lists / arrays 
 
 from __future__ import annotations
 
-import bisect
 from typing import Any, cast
 
 import numpy as np
@@ -46,6 +45,7 @@ from tweenlib.curves._deboor import (
     uniform_knots,
 )
 from tweenlib.curves._input import as_points, read_only
+from tweenlib.curves._keyframes import KeyTimes
 from tweenlib.curves.bezier import Bezier, BezierSpline
 from tweenlib.typing import FloatArray, PointsLike
 
@@ -105,6 +105,7 @@ class BSpline(BezierSpline):
         "_kv_list",
         "_last",
         "_p",
+        "_pieces",
         "_span_list",
         "_spans",
         "_user",
@@ -169,6 +170,8 @@ class BSpline(BezierSpline):
         self._p, self._user, self._last = p, user, int(spans[-1])
         self._breakpoints = None if breakpoints is None else read_only(np.array(breakpoints))
         self._db = DeBoor(self._kv, self._cp, p, self._last)
+        # the pieces' knot intervals: knot parameter <-> spline_t, as keyframe times are
+        self._pieces = KeyTimes("knots", np.append(kv[spans], kv[self._last + 1]), len(spans) + 1)
 
     @classmethod
     def from_segments(
@@ -236,16 +239,28 @@ class BSpline(BezierSpline):
         return lo + (x - lo) % (hi - lo) if self._closed else x
 
     def de_boor(self, x: Any) -> Any:
-        """``C(x)`` at knot parameter ``x`` by de Boor's recursion (float or ``(m,)`` array).
+        """``C(x)`` at knot parameter ``x`` (float or ``(m,)`` array).
+
+        A float runs de Boor's recursion itself (pure Python); an array is evaluated on
+        the pieces, the same polynomials blossomed once at construction, located by knot
+        (measured: 1e5 points several times faster than the recursion on arrays, which
+        costs ``p (p + 1) / 2`` steps of several passes each). Both agree to 1e-12.
 
         >>> BSpline([(0, 0), (0, 6), (6, 6), (6, 0)], clamped=True).de_boor(0.5)
         (3.0, 4.5)
         """
         if isinstance(x, np.ndarray):
-            xs = self._wrap(finite_array("x", x).ravel())
-            out = self._db.batch(xs)
-            return out.reshape(*np.shape(x), out.shape[1])
+            xs = self._checked_knot_params(x)
+            at_end = xs >= self._kv_list[len(self._cp_list)]
+            return self._shape(
+                x, self._poly.batch_located(0, xs, self._pieces.locate_into, at_end)
+            )
         return self._db.scalar(self._wrap(real("x", x)))
+
+    def _checked_knot_params(self, x: FloatArray) -> FloatArray:
+        """A flat array of knot parameters, wrapped (closed) or clipped into the domain."""
+        xs = self._wrap(finite_array("x", x).ravel())
+        return check_domain_batch(self._kv, self._p, len(self._cp_list), xs)
 
     def basis(self, x: Any) -> Any:
         """The weights ``N_{i,p}(x)`` of every control point: ``(n,)`` tuple or ``(m, n)``.
@@ -274,31 +289,17 @@ class BSpline(BezierSpline):
 
     def knot_param(self, spline_t: Any) -> Any:
         """The knot parameter ``x`` of ``spline_t``: ``t_j + local_t · (t_{j+1} − t_j)``."""
-        idx, u = self.locate(spline_t)
-        kv, spans = self._kv, self._spans
-        if isinstance(idx, np.ndarray):
-            j = spans[idx]
-            return kv[j] + u * (kv[j + 1] - kv[j])
-        k = self._span_list[idx]  # lists, not arrays: the scalar path makes no numpy call
-        lo, hi = self._kv_list[k], self._kv_list[k + 1]
-        return hi if u == 1.0 else lo + u * (hi - lo)
+        idx, u = self.locate(spline_t)  # the spline's own range check and wrap
+        return self._pieces.time(idx + u)
 
     def spline_param(self, x: Any) -> Any:
         """The ``spline_t`` of knot parameter ``x`` (the inverse of :meth:`knot_param`)."""
         if isinstance(x, np.ndarray):
-            starts = self._kv[self._spans]
-            widths = self._kv[self._spans + 1] - starts
-            xs = self._wrap(finite_array("x", x).ravel())
-            xs = check_domain_batch(self._kv, self._p, len(self._cp_list), xs)
-            k = np.clip(np.searchsorted(starts, xs, side="right") - 1, 0, len(starts) - 1)
-            return (k + (xs - starts[k]) / widths[k]).reshape(np.shape(x))
-        kv, spans = self._kv_list, self._span_list
+            idx, u = self._pieces.locate_in_range(self._checked_knot_params(x))
+            return (idx + u).reshape(np.shape(x))
+        kv = self._kv_list
         xf = check_domain_scalar(kv, self._p, len(self._cp_list), self._wrap(real("x", x)))
-        span = min(max(bisect.bisect_right(kv, xf) - 1, spans[0]), spans[-1])  # t_j <= x
-        i = bisect.bisect_left(spans, span)  # its piece: the non-empty span at or before it
-        i = i if i < len(spans) and spans[i] == span else i - 1
-        j = spans[i]
-        return i + (xf - kv[j]) / (kv[j + 1] - kv[j])
+        return self._pieces.spline_t(xf)
 
     def to_bezier(self) -> list[Bezier]:
         """The pieces as Bezier curves of the same degree (one per non-empty knot span).
