@@ -143,14 +143,23 @@ def gauss_legendre_unit(n: int) -> tuple[FloatArray, FloatArray]:
 
 
 @lru_cache(maxsize=16)
-def _weighted_powers(k1: int) -> FloatArray:
-    """``x_i**k · w_i`` at the nodes for k < k1, ``(k1, 21)``: a row ``r`` of Taylor
-    coefficients times this is the weighted speed ``w_i |Σ_k r_k x_i^k|`` once made
-    absolute (the weights are positive, so they pass inside the modulus)."""
+def _weighted_powers(k1: int) -> npt.NDArray[np.complex128]:
+    """``x_i**k · w_i`` at the nodes for k < k1, ``(k1, MESH_NODES)``, complex: a row ``r``
+    of Taylor coefficients times this is the weighted speed ``w_i |Σ_k r_k x_i^k|`` once
+    made absolute (the weights are positive, so they pass inside the modulus). Complex
+    because a complex-by-real product converts the real matrix on every call (measured:
+    twice the time of the product itself)."""
     nodes, weights = gauss_legendre_unit(MESH_NODES)
-    out: FloatArray = (nodes[None, :] ** np.arange(k1)[:, None]) * weights[None, :]
+    real = (nodes[None, :] ** np.arange(k1)[:, None]) * weights[None, :]
+    out = real.astype(np.complex128)
     out.setflags(write=False)
     return out
+
+
+#: Ones to sum the weighted speeds of up to 16 intervals with one dot product, which costs
+#: half of ``ndarray.sum`` on arrays this small (more intervals: ``sum``).
+_ONES = np.ones((16, MESH_NODES))
+_ONES.setflags(write=False)
 
 
 #: A generated function: (complex velocity coefficients, mesh) -> one row per interval.
@@ -176,14 +185,16 @@ def taylor_rows_fn(k1: int) -> TaylorRowsFn:
         "def _rows(w, mesh):",
         f"    {', '.join(f'w{k}' for k in range(k1))}{',' if k1 == 1 else ''} = w",
         "    out = []",
+        "    append = out.append",
         "    for a, b in zip(mesh, mesh[1:]):",
-        "        h = b - a",
+        "        h1 = b - a",
     ]
+    lines += [f"        h{k + 1} = h{k} * h1" for k in range(1, k1)]  # real powers of h
     lines += [f"        t{k} = w{k}" for k in range(k1)]
     for i in range(n):  # pass i leaves t_i final (the i-th Taylor coefficient)
         lines += [f"        t{k} = t{k} + a * t{k + 1}" for k in range(n - 1, i - 1, -1)]
-    scaled = [f"t{k}" + " * h" * (k + 1) for k in range(k1)]
-    lines.append(f"        out.append(({', '.join(scaled)},))")
+    scaled = [f"t{k} * h{k + 1}" for k in range(k1)]
+    lines.append(f"        append(({', '.join(scaled)},))")
     lines.append("    return out")
     namespace: dict[str, Any] = {}
     exec("\n".join(lines) + "\n", namespace)  # trusted source: built above from integers
@@ -208,23 +219,39 @@ def curve_length(poly: PiecewisePoly) -> float:
     if poly.dim > 2:
         return _halving_length(poly)
     k1 = poly.deg  # coefficients of the velocity
-    rows = []
     make_rows = taylor_rows_fn(k1)
-    for w in _complex_velocities(poly):
-        if poly.n_seg > 1 and _no_root_near(w):  # cheaper than the roots, many segments
-            rows += make_rows(w, [0.0, 1.0])
-        else:
-            rows += make_rows(w, singularity_mesh(_roots(w)))
+    velocities = _complex_velocities(poly)
+    if len(velocities) == 1:  # one curve: its roots decide at once
+        rows = make_rows(velocities[0], singularity_mesh(_roots(velocities[0])))
+    else:
+        rows = []
+        for w in velocities:
+            if _no_root_near(w):  # cheaper than the roots
+                rows += make_rows(w, [0.0, 1.0])
+            else:
+                rows += make_rows(w, singularity_mesh(_roots(w)))
     # every interval's rule in one product (the weights inside, module docstring)
-    return float(np.abs(np.array(rows) @ _weighted_powers(k1)).sum())
+    speeds = np.abs(np.array(rows).dot(_weighted_powers(k1)))
+    n = len(rows)
+    return float(np.vdot(speeds, _ONES[:n]) if n <= len(_ONES) else speeds.sum())
 
 
 def _complex_velocities(poly: PiecewisePoly) -> list[tuple[complex, ...]]:
     """``w_k = x'_k + i y'_k`` per segment (lowest power first; ``y' = 0`` in 1-D)."""
-    k1 = poly.deg  # the velocity has degree deg − 1: deg coefficients a coordinate
-    if poly.dim == 2:
-        return [tuple(map(complex, flat[:k1], flat[k1:])) for flat in poly.flats[1]]
-    return [tuple(map(complex, flat)) for flat in poly.flats[1]]
+    return list(map(_complex_fn(poly.deg, poly.dim), poly.flats[1]))
+
+
+@lru_cache(maxsize=16)
+def _complex_fn(k1: int, dim: int) -> Callable[[tuple[float, ...]], tuple[complex, ...]]:
+    """A generated ``flat velocity coefficients -> (w_0, ..., w_{k1-1})`` for ``dim`` 1 or
+    2 (measured: 40 % less than slicing and mapping ``complex`` on one segment)."""
+    parts = [
+        f"complex(f[{k}], f[{k1 + k}])" if dim == 2 else f"complex(f[{k}])" for k in range(k1)
+    ]
+    namespace: dict[str, Any] = {}
+    exec(f"def _w(f):\n    return ({', '.join(parts)},)\n", namespace)  # trusted: integers only
+    fn: Callable[[tuple[float, ...]], tuple[complex, ...]] = namespace["_w"]
+    return fn
 
 
 def _no_root_near(w: tuple[complex, ...]) -> bool:
@@ -243,13 +270,14 @@ def _no_root_near(w: tuple[complex, ...]) -> bool:
     return abs(taylor[0]) > sum(abs(c) for c in taylor[1:])
 
 
-def _roots(w: tuple[complex, ...]) -> list[complex]:
+def _roots(w: tuple[complex, ...] | list[complex]) -> list[complex]:
     """The roots of ``Σ w_k u^k`` (lowest power first): closed form up to degree 2."""
     scale = max(map(abs, w))
     if scale == 0.0:
         return []
-    w = tuple([c / scale for c in w])  # the same roots; squares neither over- nor underflow
-    while len(w) > 1 and abs(w[-1]) <= 1e-14:  # negligible leading terms
+    if not 1e-100 < scale < 1e100:  # the same roots; their squares neither over- nor underflow
+        w, scale = [c / scale for c in w], 1.0
+    while len(w) > 1 and abs(w[-1]) <= 1e-14 * scale:  # negligible leading terms
         w = w[:-1]
     if len(w) <= 1:
         return []
@@ -274,14 +302,17 @@ def singularity_mesh(roots: list[complex]) -> list[float]:
     >>> singularity_mesh([complex(0.5, 0.01)])
     [0.0, 0.42, 0.5, 0.58, 1.0]
     """
-    cuts = {0.0, 1.0}
+    cuts = None
     for z in roots:
-        if not (math.isfinite(z.real) and math.isfinite(z.imag)):
+        if z - z != 0.0:  # an infinite or NaN part (a finite z gives exactly 0)
             continue
-        a = min(1.0, max(0.0, z.real))
+        r = z.real
+        a = 0.0 if r < 0.0 else 1.0 if r > 1.0 else r  # the real part clipped to [0, 1]
         step = FIRST * abs(z - a)
         if step >= 1.0:
             continue
+        if cuts is None:
+            cuts = {0.0, 1.0}
         cuts.add(a)
         step = max(step, MIN_WIDTH) if step > 0.0 else 1.0  # on the axis: a cut at a suffices
         while step < 1.0:
@@ -290,7 +321,7 @@ def singularity_mesh(roots: list[complex]) -> list[float]:
             if a - step > 0.0:
                 cuts.add(a - step)
             step *= GROWTH
-    return sorted(cuts)
+    return [0.0, 1.0] if cuts is None else sorted(cuts)
 
 
 def _halving_length(poly: PiecewisePoly) -> float:
