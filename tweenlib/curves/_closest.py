@@ -63,13 +63,15 @@ MAX_DEPTH = 40
 #: Newton steps at most (the bracket halves whenever a step leaves it).
 MAX_ITER = 60
 #: Queries a block of the batch path (keeps the distance matrix in cache).
-BLOCK = 1024
+BLOCK = 4096
 #: Cells a side of the scalar path's grid at most, and its build work (cells × pieces).
 GRID = 96
 GRID_WORK = 4_000_000
 #: Scalar queries answered without the grid before it is built (it costs about a
 #: thousand queries' time on a 50-point spline: a curve asked a few times never builds it).
 GRID_AFTER = 64
+#: A Newton step this small (× max(1, |u|)) is below rounding.
+NEWTON_TOL = 4e-16
 #: A Newton result this close to an end (× the piece width) is compared with the end.
 SNAP = 1e-6
 #: Halvings the batch path makes on arrays before the scalar halving takes what is left.
@@ -240,28 +242,30 @@ class ClosestIndex:
         best = (math.inf, 0, 0.0)  # (f, segment, u)
         h = 1.0 / PIECES
         chords = self._chords
+        t = 0.5
         for low, k in cands:
             if low > 0.0 and low * low > best[0] * (1.0 + 1e-12):
                 break
             if chords is not None:  # the capsule about the chord, a tighter lower bound
                 start, chord, inv, fat = chords[k]
                 w = z - start
-                t = min(max((w.real * chord.real + w.imag * chord.imag) * inv, 0.0), 1.0)
+                t = (w.real * chord.real + w.imag * chord.imag) * inv
+                t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t  # (min/max calls cost more)
                 gap = abs(w - t * chord) - fat
                 if gap > 0.0 and gap * gap > best[0] * (1.0 + 1e-12):
                     continue
             seg, a, c, alpha, pi, speed = self._rows[k]
-            e = [x - y for x, y in zip(q, c, strict=True)]
-            if len(e) == 2:
-                e0, e1 = e
+            if chords is not None:  # 2-D
+                e0, e1 = q[0] - c[0], q[1] - c[1]
                 px, py = pi
                 beta = [al - e0 * x - e1 * y for al, x, y in zip(alpha, px, py, strict=True)]
             else:
+                e = [x - y for x, y in zip(q, c, strict=True)]
                 beta = [
                     al - sum(x * y for x, y in zip(e, p, strict=True))
                     for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
                 ]
-            best = self._piece(q, seg, a, h, beta, speed, 0, best)
+            best = self._piece(q, seg, a, h, beta, speed, 0, best, t)
         _, seg, u = best
         return seg, u, math.dist(self._poly.scalar(0, seg, u), q)  # no underflow of f
 
@@ -355,20 +359,28 @@ class ClosestIndex:
         speed: float,
         depth: int,
         best: tuple[float, int, float],
+        guess: float = 0.5,
     ) -> tuple[float, int, float]:
         """The best of ``best`` and the minimum over ``[a, a + h]`` of segment ``seg``:
         ``beta`` holds the Bernstein coefficients of ``g'`` there and ``speed`` bounds
-        ``|dP/dw|`` in the units of the width (module docstring)."""
+        ``|dP/dw|`` in the units of the width (module docstring). A convex piece starts
+        from ``a + guess · h`` (the query's projection on the chord, when known: nearer the
+        root than the middle, one Newton step fewer)."""
         fg, flat = self._fg, self._flat[seg]
         b = a + h
         low = min(beta)
-        if low > 0.0:  # convex: the centre, then Newton unless the parabola bound is past
-            um = a + 0.5 * h
+        if low > 0.0:  # convex: the guess, then Newton unless the parabola bound is past
+            um = a + guess * h
             f, g, gp = fg(flat, um, q)
-            best = _better(best, (f, seg, um))
-            if _parabola_bound(f, g, low * PIECES * PIECES, 0.5 * h) > _prune_level(best[0], f):
+            if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
+                best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
+            bound = _parabola_bound(f, g, low * PIECES * PIECES, guess * h, (1.0 - guess) * h)
+            if bound > _prune_level(best[0], f):
                 return best
-            return _better(best, self._convex(q, seg, a, b, (um, f, g, gp)))
+            new = self._convex(q, seg, a, b, (um, f, g, gp))
+            if new[0] <= best[0]:
+                best = new if new[0] < best[0] else _better(best, new)
+            return best
         if max(beta) < 0.0:  # concave: an end
             best = _better(best, (fg(flat, a, q)[0], seg, a))
             return _better(best, (fg(flat, b, q)[0], seg, b))
@@ -416,32 +428,34 @@ class ClosestIndex:
             else:
                 break
             nxt = u - g / gp
-            newton = lo < nxt < hi
-            if nxt <= a or nxt >= b:
-                end = a if nxt <= a else b
-                if end in (lo, hi):  # the end is still a bracket end: test it
-                    fe, ge, _ = fg(flat, end, q)
-                    if (ge >= 0.0) if end == a else (ge <= 0.0):
-                        return fe, seg, end
-                    lo, hi = (end, hi) if end == a else (lo, end)
-                nxt = 0.5 * (lo + hi)
-            elif not newton:
+            newton = lo < nxt < hi  # then inside [a, b] too
+            if not newton:
+                if nxt <= a or nxt >= b:
+                    end = a if nxt <= a else b
+                    if end in (lo, hi):  # the end is still a bracket end: test it
+                        fe, ge, _ = fg(flat, end, q)
+                        if (ge >= 0.0) if end == a else (ge <= 0.0):
+                            return fe, seg, end
+                        lo, hi = (end, hi) if end == a else (lo, end)
                 nxt = 0.5 * (lo + hi)  # bisect when Newton leaves the bracket
             if nxt == u:
                 break
             step = nxt - u
             u = nxt
             f, g, gp = fg(flat, u, q)
-            if _converged(step, prev, u):
+            # :func:`_converged_rows` inline (u is in [0, 1], so its tolerance is constant)
+            size = abs(step)
+            if size <= NEWTON_TOL or (prev != 0.0 and size**3 <= NEWTON_TOL * prev * prev):
                 break
             prev = step if newton else 0.0
         # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
-        # close is compared directly.
-        for end in (a, b):
-            if abs(u - end) <= SNAP * (b - a):
-                fe = fg(flat, end, q)[0]
-                if fe <= f:
-                    return fe, seg, end
+        # close is compared directly (one end at most: SNAP < 1/2).
+        near = SNAP * (b - a)
+        end = a if u - a <= near else b if b - u <= near else -1.0
+        if end >= 0.0:
+            fe = fg(flat, end, q)[0]
+            if fe <= f:
+                return fe, seg, end
         return f, seg, u
 
     # -- batch -----------------------------------------------------------------------------
@@ -509,7 +523,7 @@ class ClosestIndex:
                 found.append((qi[rows], seg[rows], um, fm))
                 np.minimum.at(best, qi[rows], fm)
                 curv = beta[rows].min(axis=1) * (PIECES * PIECES)
-                bound = _parabola_bound(fm, gm, curv, 0.5 * h[rows])
+                bound = _parabola_bound(fm, gm, curv, 0.5 * h[rows], 0.5 * h[rows])
                 go = np.flatnonzero(~(bound > _prune_level(best[qi[rows]], fm)))
                 rows = rows[go]
                 uu, ff = _convex_rows(
@@ -647,26 +661,20 @@ def _pad(c: FloatArray, k: int) -> FloatArray:
     return out
 
 
-def _converged(step: float, prev: float, u: float) -> bool:
+def _converged_rows(step: FloatArray, prev: FloatArray, u: FloatArray) -> Any:
     """Newton has converged: the step, or the next one it predicts (quadratic
     convergence: ``|step|³ / prev²`` from the last two Newton steps; ``prev = 0`` when
-    the last was not one), is below rounding at ``u``."""
-    tol = 4e-16 * max(1.0, abs(u))
-    return abs(step) <= tol or (prev != 0.0 and abs(step) ** 3 <= tol * prev * prev)
-
-
-def _converged_rows(step: FloatArray, prev: FloatArray, u: FloatArray) -> Any:
-    """:func:`_converged` on arrays."""
-    tol = 4e-16 * np.maximum(1.0, np.abs(u))
+    the last was not one), is below rounding at ``u`` (the scalar path has it inline)."""
+    tol = NEWTON_TOL * np.maximum(1.0, np.abs(u))
     return (np.abs(step) <= tol) | ((prev != 0.0) & (np.abs(step) ** 3 <= tol * prev * prev))
 
 
-def _parabola_bound(f: Any, g: Any, curv: Any, half: Any) -> Any:
-    """A lower bound of ``f`` over ``[m − half, m + half]`` from ``f``, ``g = f'/2`` at the
-    middle ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the
-    remainder bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
+def _parabola_bound(f: Any, g: Any, curv: Any, before: Any, after: Any) -> Any:
+    """A lower bound of ``f`` over ``[m − before, m + after]`` from ``f``, ``g = f'/2`` at
+    ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the remainder
+    bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
     x = -g / curv
-    x = min(max(x, -half), half) if isinstance(x, float) else np.clip(x, -half, half)
+    x = min(max(x, -before), after) if isinstance(x, float) else np.clip(x, -before, after)
     return f + x * (2.0 * g + curv * x)
 
 
