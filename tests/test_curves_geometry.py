@@ -151,7 +151,8 @@ def test_pruned_closest_equals_the_exhaustive_search() -> None:
 def test_many_scalar_queries_agree_with_the_exhaustive_search() -> None:
     """A curve asked many times switches its scalar search to a grid of candidate pieces
     (after a few tens of queries): it still agrees with all real roots of (P − q)·P' per
-    segment and with the batch path, for queries near, on and far from the curve."""
+    segment and with the batch path, for queries near, on and far from the curve; the batch
+    path then takes its candidates from the grid too (from the segments outside it)."""
     from tweenlib.curves import CatmullRom
     from tweenlib.curves.geometry import closest_segments
 
@@ -169,6 +170,9 @@ def test_many_scalar_queries_agree_with_the_exhaustive_search() -> None:
         assert d == pytest.approx(full[2], rel=1e-12, abs=1e-12)
         assert abs(db - d) <= 1e-12 * s.length
         assert math.dist(s(float(tb)), s(t)) <= 1e-9 * s.length
+    ts_grid, ds_grid = s.closest(Q)
+    assert np.abs(ds_grid - ds).max() <= 1e-12 * s.length
+    assert np.linalg.norm(s(ts_grid) - s(ts), axis=1).max() <= 1e-9 * s.length
 
 
 def test_bbox_survives_extreme_coefficient_ranges() -> None:

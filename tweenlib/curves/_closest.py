@@ -51,6 +51,7 @@ from typing import Any
 
 import numpy as np
 
+from tweenlib.curves._closest_grid import PieceGrid
 from tweenlib.curves._poly import PiecewisePoly, bezier_from_power
 from tweenlib.typing import FloatArray
 
@@ -64,12 +65,12 @@ MAX_DEPTH = 40
 MAX_ITER = 60
 #: Queries a block of the batch path (keeps the distance matrix in cache).
 BLOCK = 4096
-#: Cells a side of the scalar path's grid at most, and its build work (cells × pieces).
-GRID = 96
-GRID_WORK = 4_000_000
 #: Scalar queries answered without the grid before it is built (it costs about a
 #: thousand queries' time on a 50-point spline: a curve asked a few times never builds it).
 GRID_AFTER = 64
+#: Batch queries answered without the grid before it is built (it costs about the time of
+#: a batch of ten thousand; with it a batch costs half).
+GRID_AFTER_BATCH = 16_384
 #: A Newton step this small (× max(1, |u|)) is below rounding.
 NEWTON_TOL = 4e-16
 #: A Newton result this close to an end (× the piece width) is compared with the end.
@@ -123,6 +124,7 @@ class ClosestIndex:
     __slots__ = (
         "_alpha",
         "_asked",
+        "_asked_batch",
         "_caps",
         "_centres",
         "_chords",
@@ -209,7 +211,8 @@ class ClosestIndex:
         self._seg_pts = _point_list(self._segs[0])
         self._seg_r = self._segs[1].tolist()
         self._asked = 0  # scalar queries before the grid is built
-        self._grid: tuple[float, float, float, int, list[list[PieceInfo]]] | None = None
+        self._grid: PieceGrid | None = None
+        self._asked_batch = 0  # batch queries before the grid is built
         self._fg = fg_fn(deg, dim)
         self._flat = poly.flats[0]
         self._rows = list(
@@ -288,66 +291,17 @@ class ClosestIndex:
         ]
 
     def _cell(self, q: tuple[float, ...]) -> list[PieceInfo] | None:
-        """The pieces that can hold the nearest point of any query in ``q``'s cell of a
-        grid over the 2-D curve's box (built at the ``GRID_AFTER``-th query), or None
-        outside it (or before).
-
-        For the cell's centre ``x`` and half-diagonal ``s``, a query in the cell has
-        ``lb_k(q) >= lb_k(x) − s`` and an upper bound ``<= ub(x) + s``: only pieces with
-        ``lb_k(x) − s <= ub(x) + s`` can pass the per-query prune."""
+        """The pieces listed for ``q``'s cell of the grid (:mod:`._closest_grid`, built at
+        the ``GRID_AFTER``-th scalar query), or None outside it (or before)."""
         if self._grid is None:  # built once the curve has been asked often enough
             self._asked += 1
             if self._asked < GRID_AFTER:
                 return None
             self._grid = self._build_grid()
-        x0, y0, inv, n, cells = self._grid
-        i, j = (q[0] - x0) * inv, (q[1] - y0) * inv
-        if 0.0 <= i < n and 0.0 <= j < n:
-            return cells[int(i) * n + int(j)]
-        return None
+        return self._grid.cell(q)
 
-    def _build_grid(self) -> tuple[float, float, float, int, list[list[PieceInfo]]]:
-        """Cells over the curve's box widened by half its size each way (module docs)."""
-        C, R = self._centres, self._r
-        lo, hi = (C - R[:, None]).min(axis=0), (C + R[:, None]).max(axis=0)
-        size = float((hi - lo).max()) or 1.0
-        n = int(min(GRID, max(4, math.sqrt(GRID_WORK / C.shape[0]))))
-        width = 2.0 * size / n
-        origin = 0.5 * (lo + hi) - size
-        ticks = origin[None, :] + width * (np.arange(n)[:, None] + 0.5)
-        X = np.stack(np.meshgrid(ticks[:, 0], ticks[:, 1], indexing="ij"), axis=-1)
-        X = X.reshape(-1, 2)
-        half_diag = width * math.sqrt(0.5) * (1.0 + 1e-9)
-        slack = 1e-9 * width
-
-        def near(d: FloatArray, r: FloatArray, ub: FloatArray) -> Any:
-            """Pieces or segments that can pass the prune for a query in the cell."""
-            return d - r - half_diag <= (ub * (1.0 + 1e-9) + slack + half_diag)[:, None]
-
-        # segments first (their circles), then the pieces of the segments near a cell
-        S, RS = self._segs
-        w = X[:, None, :] - S[None, :, :]
-        dseg = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-        ub = dseg.min(axis=1)  # segment centres are curve points: upper bounds
-        per_seg = []
-        for i, row in enumerate(near(dseg, RS, ub).T):
-            cs = np.flatnonzero(row)
-            w = X[cs, None, :] - C[None, i * PIECES : (i + 1) * PIECES, :]
-            d = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-            ub[cs] = np.minimum(ub[cs], d.min(axis=1))
-            per_seg.append((cs, d))
-        cell_of, piece_of = [], []
-        for i, (cs, d) in enumerate(per_seg):
-            c, k = np.nonzero(near(d, R[i * PIECES : (i + 1) * PIECES], ub[cs]))
-            cell_of.append(cs[c])
-            piece_of.append(k + i * PIECES)
-        cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
-        order = np.argsort(cell_ids, kind="stable")
-        bounds = np.searchsorted(cell_ids[order], np.arange(n * n + 1)).tolist()
-        info = self._piece_info
-        listed = [info[k] for k in piece_ids[order].tolist()]
-        cells = [listed[i:j] for i, j in itertools.pairwise(bounds)]
-        return float(origin[0]), float(origin[1]), 1.0 / width, n, cells
+    def _build_grid(self) -> PieceGrid:
+        return PieceGrid(self._centres, self._r, self._segs, PIECES, self._piece_info)
 
     def _piece(
         self,
@@ -470,48 +424,71 @@ class ClosestIndex:
             d_out[start : start + BLOCK] = d
         return seg_out, u_out, d_out
 
-    def _block(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
-        poly, C, R = self._poly, self._centres, self._r
+    def _pairs(self, Q: FloatArray) -> tuple[Any, Any]:
+        """``(query, piece)`` candidate pairs, one run of pairs a query: from the grid's
+        cells (2-D, once built) or from the segments near each query."""
+        m = Q.shape[0]
+        if self._grid is None and self._complex:
+            self._asked_batch += m
+            if self._asked_batch >= GRID_AFTER_BATCH:
+                self._grid = self._build_grid()
+        if self._grid is None:
+            return self._segment_pairs(Q, np.arange(m))
+        inside = self._grid.inside(Q)
+        if inside.all():
+            return self._grid.pairs(Q)
+        rows_in, rows_out = np.flatnonzero(inside), np.flatnonzero(~inside)
+        qi, pk = self._grid.pairs(Q[rows_in])
+        qo, po = self._segment_pairs(Q, rows_out)
+        return np.concatenate([rows_in[qi], qo]), np.concatenate([pk, po])
+
+    def _segment_pairs(self, Q: FloatArray, rows: Any) -> tuple[Any, Any]:
+        """The pieces of the segments whose circles come within the nearest segment
+        centre (a curve point: an upper bound) of each of ``Q[rows]``."""
         S, RS = self._segs
-        # 1. Segments: their centres are curve points, so the nearest bounds the answer.
         origin = S.mean(axis=0)  # centred: the squared-distance expansion cancels less
-        Qc, Sc = Q - origin, S - origin
+        Qc, Sc = Q.take(rows, axis=0) - origin, S - origin
         d2 = (Qc * Qc).sum(axis=1)[:, None] + (Sc * Sc).sum(axis=1)[None, :] - 2.0 * (Qc @ Sc.T)
         d = np.sqrt(np.maximum(d2, 0.0))
         # the expansion rounds by up to ~sqrt(eps)·size near d = 0: prune with slack
         slack = 1e-6 * (float(np.abs(Sc).max()) + float(RS.max()) + 1e-300)
         qi, si = np.nonzero(d - RS[None, :] <= (d.min(axis=1) + slack)[:, None])
-        # 2. Their pieces, by exact differences.
-        qi = np.repeat(qi, PIECES)
         pk = (si[:, None] * PIECES + np.arange(PIECES)[None, :]).ravel()
-        q = Q[qi]
-        e = q - C[pk]
+        return rows[np.repeat(qi, PIECES)], pk
+
+    def _block(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
+        poly, C, R = self._poly, self._centres, self._r
+        # 1. Candidate pieces, pruned by their circles with exact differences.
+        qi, pk = self._pairs(Q)
+        q = Q.take(qi, axis=0)
+        e = q - C.take(pk, axis=0)
         dist = np.sqrt(np.einsum("pd,pd->p", e, e))
-        new_query = np.r_[True, qi[1:] != qi[:-1]]  # qi ascends: one run a query
+        new_query = np.r_[True, qi[1:] != qi[:-1]]  # one run a query
         ub = np.minimum.reduceat(dist, np.flatnonzero(new_query))[np.cumsum(new_query) - 1]
         keep = np.flatnonzero(dist - R[pk] <= ub * (1.0 + 1e-12))
-        qi, pk, q, e, ub = qi[keep], pk[keep], q[keep], e[keep], ub[keep]
-        start, chord, inv, fat = (x[pk] for x in self._caps)  # then by the capsules
+        qi, pk, q, e, ub = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0), ub[keep]
+        start, chord, inv, fat = (x.take(pk, axis=0) for x in self._caps)  # the capsules
         w = e - start
         t = np.clip(np.einsum("pd,pd->p", w, chord) * inv, 0.0, 1.0)
         w -= t[:, None] * chord
         keep = np.flatnonzero(np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12))
-        qi, pk, q, e = qi[keep], pk[keep], q[keep], e[keep]
+        qi, pk, q, e = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0)
         seg_all, a_all = self._pieces
         seg, a = seg_all[pk], a_all[pk]
         h = np.full(seg.size, 1.0 / PIECES)
-        beta = self._alpha[pk] - np.einsum("pjd,pd->pj", self._pi[pk], e)
+        beta = self._alpha.take(pk, axis=0) - np.einsum("pjd,pd->pj", self._pi.take(pk, axis=0), e)
         coef_all = poly.coefs[0]
         speeds = self._speed  # |dP/dw| bound of each piece, w over the whole piece
         best = np.full(Q.shape[0], np.inf)  # per query, the least f found so far
         found: list[tuple[Any, ...]] = []  # (query, segment, u, f) of solved rows
         for depth in range(VECTOR_HALVINGS + 1):  # the scalar path's halving, on arrays
-            convex, concave = (beta > 0.0).all(axis=1), (beta < 0.0).all(axis=1)
-            coef = coef_all[seg]  # (rows, k1, dim)
+            low = _columns(np.minimum, beta)
+            convex, concave = low > 0.0, _columns(np.maximum, beta) < 0.0
+            coef = coef_all.take(seg, axis=0)  # (rows, k1, dim)
             ends = np.flatnonzero(concave)
             if ends.size:
-                fa = _fg_rows(coef[ends], a[ends], q[ends])[0]
-                fb = _fg_rows(coef[ends], a[ends] + h[ends], q[ends])[0]
+                fa = _fg_rows(coef.take(ends, axis=0), a[ends], q.take(ends, axis=0))[0]
+                fb = _fg_rows(coef.take(ends, axis=0), a[ends] + h[ends], q.take(ends, axis=0))[0]
                 # (a tie goes as in _better: to b only where it is the segment's end u = 1)
                 take_a = (fa < fb) | ((fa == fb) & (a[ends] + h[ends] != 1.0))
                 uu = np.where(take_a, a[ends], a[ends] + h[ends])
@@ -519,18 +496,18 @@ class ClosestIndex:
             rows = np.flatnonzero(convex)
             if rows.size:  # the centre, then Newton where the parabola bound allows
                 um = a[rows] + 0.5 * h[rows]
-                fm, gm, gpm = _fg_rows(coef[rows], um, q[rows])
+                fm, gm, gpm = _fg_rows(coef.take(rows, axis=0), um, q.take(rows, axis=0))
                 found.append((qi[rows], seg[rows], um, fm))
                 np.minimum.at(best, qi[rows], fm)
-                curv = beta[rows].min(axis=1) * (PIECES * PIECES)
+                curv = low.take(rows) * (PIECES * PIECES)
                 bound = _parabola_bound(fm, gm, curv, 0.5 * h[rows], 0.5 * h[rows])
                 go = np.flatnonzero(~(bound > _prune_level(best[qi[rows]], fm)))
                 rows = rows[go]
                 uu, ff = _convex_rows(
-                    coef[rows],
+                    coef.take(rows, axis=0),
                     a[rows],
                     a[rows] + h[rows],
-                    q[rows],
+                    q.take(rows, axis=0),
                     (um[go], fm[go], gm[go], gpm[go]),
                 )
                 found.append((qi[rows], seg[rows], uu, ff))
@@ -538,14 +515,21 @@ class ClosestIndex:
             if not more.size:
                 break
             mid = a[more] + 0.5 * h[more]  # keep the centre as a candidate, then halve
-            fm = _fg_rows(coef[more], mid, q[more])[0]
+            fm = _fg_rows(coef.take(more, axis=0), mid, q.take(more, axis=0))[0]
             found.append((qi[more], seg[more], mid, fm))
             if depth == 0:  # and the ends, as the scalar path does
                 for end in (a[more], a[more] + h[more]):
-                    found.append((qi[more], seg[more], end, _fg_rows(coef[more], end, q[more])[0]))
+                    found.append(
+                        (
+                            qi[more],
+                            seg[more],
+                            end,
+                            _fg_rows(coef.take(more, axis=0), end, q.take(more, axis=0))[0],
+                        )
+                    )
             for r in found[-5:]:
                 np.minimum.at(best, r[0], r[3])
-            left, right = _halves_rows(beta[more])
+            left, right = _halves_rows(beta.take(more, axis=0))
             qi, seg, pk = _twice(qi, more), _twice(seg, more), _twice(pk, more)
             q = _twice(q, more)
             a = np.concatenate([a[more], mid])
@@ -553,10 +537,12 @@ class ClosestIndex:
             beta = np.concatenate([left, right])
             # a half whose points are all farther than its query's best point is skipped:
             # |P − P(centre)| <= speed · h / 2 about the half's centre (the scalar prune)
-            fc = _fg_rows(coef_all[seg], a + 0.5 * h, q)[0]
+            fc = _fg_rows(coef_all.take(seg, axis=0), a + 0.5 * h, q)[0]
             gap = np.sqrt(fc) - (0.5 * PIECES) * speeds[pk] * h
-            near = (gap <= 0.0) | (gap * gap <= best[qi])
-            qi, seg, q, pk, a, h, beta = (x[near] for x in (qi, seg, q, pk, a, h, beta))
+            near = np.flatnonzero((gap <= 0.0) | (gap * gap <= best[qi]))
+            qi, seg, q, pk, a, h, beta = (
+                x.take(near, axis=0) for x in (qi, seg, q, pk, a, h, beta)
+            )
             if not qi.size:
                 break
         else:  # still neither convex nor concave: the scalar halving takes them
@@ -582,14 +568,23 @@ class ClosestIndex:
                 )
         cols: list[Any] = [np.concatenate([r[i] for r in found]) for i in range(4)]
         qi, seg, u, f = cols
-        # per query, the pair of least f (ties as _better: an end, then the earliest)
-        order = np.lexsort((u, seg, (u != 0.0) & (u != 1.0), f, qi))
-        first = np.ones(order.size, dtype=bool)
-        first[1:] = qi[order][1:] != qi[order][:-1]
-        pick = order[first]
-        seg, u = seg[pick], u[pick]
+        # per query, the pair of least f (ties as _better: an end, then the earliest); the
+        # sort only where a query has several (measured: sorting all costs a fifth)
+        least = np.full(Q.shape[0], np.inf)
+        np.minimum.at(least, qi, f)
+        hit = np.flatnonzero(f == least[qi])
+        qi, seg, u = qi[hit], seg[hit], u[hit]
+        if qi.size > Q.shape[0]:  # ties
+            order = np.lexsort((u, seg, (u != 0.0) & (u != 1.0), qi))
+            first = np.ones(order.size, dtype=bool)
+            first[1:] = qi[order][1:] != qi[order][:-1]
+            pick = order[first]
+            qi, seg, u = qi[pick], seg[pick], u[pick]
+        seg_q, u_q = np.empty(Q.shape[0], dtype=seg.dtype), np.empty(Q.shape[0])
+        seg_q[qi], u_q[qi] = seg, u
+        seg, u = seg_q, u_q
         diff = self._poly.batch(0, seg, u) - Q
-        return seg, u, np.hypot.reduce(diff, axis=1) if Q.shape[1] > 1 else np.abs(diff[:, 0])
+        return seg, u, _columns(np.hypot, diff) if Q.shape[1] > 1 else np.abs(diff[:, 0])
 
 
 def _capsules(
@@ -618,9 +613,20 @@ def _point_list(points: FloatArray) -> list[Any]:
     return [tuple(p) for p in points.tolist()]
 
 
+def _columns(reduce: np.ufunc, x: FloatArray) -> FloatArray:
+    """``reduce`` (``np.minimum``, ``np.maximum``, ``np.hypot``) over each row of ``x``
+    ``(m, k)``, one column at a time (measured: a tenth of the time of numpy's reduction
+    along a short last axis)."""
+    out: FloatArray = x[:, 0].copy()
+    for j in range(1, x.shape[1]):
+        reduce(out, x[:, j], out=out)
+    return out
+
+
 def _twice(x: Any, rows: Any) -> Any:
     """``x[rows]`` twice over (the two halves of each row)."""
-    return np.concatenate([x[rows], x[rows]])
+    half = x.take(rows, axis=0)
+    return np.concatenate([half, half])
 
 
 def _halves_rows(beta: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -708,16 +714,19 @@ def _better(
 
 
 def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray, ...]:
-    """:func:`fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u`` ``(m,)``, ``q`` ``(m, dim)``."""
+    """:func:`fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u`` ``(m,)``, ``q`` ``(m, dim)``.
+
+    The same Horner steps, with the first (whose derivative terms are still zero) done
+    by hand: a quarter fewer passes over the rows."""
     deg = coef.shape[1] - 1
     f = np.zeros(u.shape)
     g = np.zeros(u.shape)
     gp = np.zeros(u.shape)
     for d in range(coef.shape[2]):
-        p = coef[:, deg, d].copy()
-        v = np.zeros(u.shape)
-        acc = np.zeros(u.shape)
-        for k in range(deg - 1, -1, -1):
+        v = coef[:, deg, d]  # after the first step: P' so far, P'' / 2 zero
+        p = v * u + coef[:, deg - 1, d]
+        acc: Any = 0.0
+        for k in range(deg - 2, -1, -1):
             acc = acc * u + v
             v = v * u + p
             p = p * u + coef[:, k, d]
@@ -748,7 +757,7 @@ def _convex_rows(
     pos = np.flatnonzero(~at_end & (g != 0.0))
     lo, hi = np.where(left, a, u)[pos], np.where(left, u, b)[pos]
     x, g, gp = u[pos], g[pos], gp[pos]
-    ca, qa = coef[pos], q[pos]
+    ca, qa = coef.take(pos, axis=0), q.take(pos, axis=0)
     prev = np.zeros(pos.size)
     for _ in range(MAX_ITER):
         if not pos.size:
@@ -761,17 +770,31 @@ def _convex_rows(
         nxt = np.where(newton, nxt, 0.5 * (lo + hi))
         live = np.flatnonzero((g != 0.0) & (nxt != x))
         step = (nxt - x)[live]
-        pos, x, lo, hi, ca, qa = pos[live], nxt[live], lo[live], hi[live], ca[live], qa[live]
+        pos, x, lo, hi, ca, qa = (
+            pos[live],
+            nxt[live],
+            lo[live],
+            hi[live],
+            ca.take(live, axis=0),
+            qa.take(live, axis=0),
+        )
         fx, g, gp = _fg_rows(ca, x, qa)
         u[pos], f[pos] = x, fx
         going = np.flatnonzero(~_converged_rows(step, prev[live], x))
         prev = np.where(newton[live], step, 0.0)[going]
-        pos, x, lo, hi, ca, qa = pos[going], x[going], lo[going], hi[going], ca[going], qa[going]
+        pos, x, lo, hi, ca, qa = (
+            pos[going],
+            x[going],
+            lo[going],
+            hi[going],
+            ca.take(going, axis=0),
+            qa.take(going, axis=0),
+        )
         g, gp = g[going], gp[going]
     for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
         close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
         if close.size:
-            fe = _fg_rows(coef[close], end[close], q[close])[0]
+            fe = _fg_rows(coef.take(close, axis=0), end[close], q.take(close, axis=0))[0]
             take = fe <= f[close]
             u[close[take]], f[close[take]] = end[close[take]], fe[take]
     return u, f
