@@ -38,8 +38,12 @@ prune for a query anywhere in it. Outside the grid, before it, and in other dime
 they come from the segments' circles (centre ``P(1/2)``, radius to the farthest control
 point). Each piece also has a capsule: the hull of its control points lies within
 ``fat`` of the chord from the first to the last, so ``dist(q, chord) − fat`` is a second,
-tighter lower bound, tested before a piece is visited. The batch path runs the same tests
-and Newton steps on arrays of (query, piece) pairs, a block of queries at a time.
+tighter lower bound, tested before a piece is visited. The batch path
+(:mod:`tweenlib.curves._closest_batch`) runs the same tests and Newton steps on arrays of
+(query, piece) pairs, a block of queries at a time, taking its candidates from the same grid
+once the curve has answered ``GRID_AFTER_BATCH`` batch queries. The pieces' data and the
+bounds both paths test are in :mod:`tweenlib.curves._closest_pieces`, the grid in
+:mod:`tweenlib.curves._closest_grid`.
 """
 
 from __future__ import annotations
@@ -49,34 +53,30 @@ import math
 from functools import lru_cache
 from typing import Any
 
-import numpy as np
-
+from tweenlib.curves._closest_batch import closest_batch
 from tweenlib.curves._closest_grid import PieceGrid
-from tweenlib.curves._poly import PiecewisePoly, bezier_from_power
+from tweenlib.curves._closest_pieces import (
+    MAX_DEPTH,
+    MAX_ITER,
+    NEWTON_TOL,
+    PIECES,
+    SNAP,
+    Pieces,
+    parabola_bound,
+    point_list,
+    prune_level,
+)
+from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.typing import FloatArray
 
-__all__ = ["MAX_DEPTH", "PIECES", "ClosestIndex"]
+__all__ = ["ClosestIndex", "fg_fn"]
 
-#: Pieces a segment is cut into for the bounds (measured: 4 balances pruning and visits).
-PIECES = 8
-#: Halvings of a piece that is neither convex nor concave, at most.
-MAX_DEPTH = 40
-#: Newton steps at most (the bracket halves whenever a step leaves it).
-MAX_ITER = 60
-#: Queries a block of the batch path (keeps the distance matrix in cache).
-BLOCK = 4096
 #: Scalar queries answered without the grid before it is built (it costs about a
 #: thousand queries' time on a 50-point spline: a curve asked a few times never builds it).
 GRID_AFTER = 64
 #: Batch queries answered without the grid before it is built (it costs about the time of
 #: a batch of ten thousand; with it a batch costs half).
 GRID_AFTER_BATCH = 16_384
-#: A Newton step this small (× max(1, |u|)) is below rounding.
-NEWTON_TOL = 4e-16
-#: A Newton result this close to an end (× the piece width) is compared with the end.
-SNAP = 1e-6
-#: Halvings the batch path makes on arrays before the scalar halving takes what is left.
-VECTOR_HALVINGS = 8
 
 #: A piece for the scalar prune: (centre, radius, index), the centre complex in 2-D.
 PieceInfo = tuple[Any, float, int]
@@ -119,68 +119,34 @@ def fg_fn(deg: int, dim: int) -> FgFn:
 
 
 class ClosestIndex:
-    """Pieces, centres, radii and the ``g'`` certificates of one piecewise polynomial."""
+    """The pieces of one piecewise polynomial (:class:`~._closest_pieces.Pieces`), their
+    scalar-path copies as Python numbers, and the grid once built."""
 
     __slots__ = (
-        "_alpha",
         "_asked",
         "_asked_batch",
-        "_caps",
-        "_centres",
         "_chords",
         "_complex",
         "_fg",
         "_flat",
         "_grid",
-        "_mid",
-        "_pi",
+        "_p",
         "_piece_info",
-        "_pieces",
-        "_poly",
-        "_r",
         "_rows",
         "_seg_pts",
         "_seg_r",
-        "_segs",
-        "_speed",
     )
 
     def __init__(self, poly: PiecewisePoly) -> None:
-        self._poly = poly
-        n, deg, dim = poly.n_seg, poly.deg, poly.dim
-        seg = np.repeat(np.arange(n), PIECES)
-        a = np.tile(np.arange(PIECES) / PIECES, n)
-        h = 1.0 / PIECES
-        mid = a + 0.5 * h
-        # The piece's own power form in w in [0, 1] about its centre: P(a + h w) − c.
-        centres = np.ascontiguousarray(poly.batch(0, seg, mid, ends=False))
-        local = np.stack(
-            [
-                poly.batch(k, seg, mid, ends=False) * ((0.5 * h) ** k / math.factorial(k))
-                for k in range(deg + 1)
-            ],
-            axis=1,
-        )  # Taylor at the centre in v = 2w − 1 ∈ [−1, 1]
-        local[:, 0] = 0.0
-        rel = _shift_to_unit(local)  # power form in w of P − c
-        ctrl = bezier_from_power(rel)  # the piece's control points about its centre
-        self._r = np.sqrt((ctrl**2).sum(axis=2)).max(axis=1)
-        self._caps = _capsules(ctrl, self._r)
-        vel = rel[:, 1:] * np.arange(1, deg + 1)[None, :, None]  # dP/dw
-        speed = np.sqrt((bezier_from_power(vel) ** 2).sum(axis=2)).max(axis=1)  # >= |dP/dw|
-        acc = vel[:, 1:] * np.arange(1, deg)[None, :, None]  # d²P/dw²
-        top = 2 * deg - 2  # degree of g'
-        alpha = _product(vel, vel) + _product(rel, acc) if deg > 1 else _product(vel, vel)
-        self._alpha = bezier_from_power(_pad(alpha, top + 1))[:, :, 0]  # (K, top + 1)
-        self._pi = bezier_from_power(_pad(acc, top + 1))  # (K, top + 1, dim)
-        self._centres = centres
+        p = self._p = Pieces(poly)
+        dim = poly.dim
         self._complex = dim == 2
-        start, chord, inv, fat = self._caps
+        start, chord, inv, fat = p.caps
         self._chords = (
             list(
                 zip(
-                    _point_list(centres + start),
-                    _point_list(chord),
+                    point_list(p.centres + start),
+                    point_list(chord),
                     inv.tolist(),
                     fat.tolist(),
                     strict=True,
@@ -189,40 +155,25 @@ class ClosestIndex:
             if dim == 2
             else None
         )
-        self._mid = (
-            centres,
-            poly.batch(1, seg, mid, ends=False),
-        )
-        self._pieces = (seg, a)
-        self._speed = speed
-        # Segment circles for the first cut of the batch path: centre P(1/2), radius to
-        # the farthest Bezier control point.
-        seg_ids = np.arange(n)
-        seg_centres = np.ascontiguousarray(poly.batch(0, seg_ids, np.full(n, 0.5), ends=False))
-        seg_ctrl = bezier_from_power(poly.coefs[0])
-        self._segs = (
-            seg_centres,
-            np.sqrt(((seg_ctrl - seg_centres[:, None]) ** 2).sum(axis=2)).max(axis=1),
-        )
         # the scalar path's copies: complex numbers in 2-D (one abs a distance), else tuples
         self._piece_info: list[PieceInfo] = list(
-            zip(_point_list(centres), self._r.tolist(), range(centres.shape[0]), strict=True)
+            zip(point_list(p.centres), p.radii.tolist(), range(p.centres.shape[0]), strict=True)
         )
-        self._seg_pts = _point_list(self._segs[0])
-        self._seg_r = self._segs[1].tolist()
+        self._seg_pts = point_list(p.seg_centres)
+        self._seg_r = p.seg_radii.tolist()
         self._asked = 0  # scalar queries before the grid is built
         self._grid: PieceGrid | None = None
         self._asked_batch = 0  # batch queries before the grid is built
-        self._fg = fg_fn(deg, dim)
+        self._fg = fg_fn(poly.deg, dim)
         self._flat = poly.flats[0]
         self._rows = list(
             zip(
-                seg.tolist(),
-                a.tolist(),
-                centres.tolist(),
-                self._alpha.tolist(),
-                [tuple(map(tuple, pk)) for pk in self._pi.transpose(0, 2, 1).tolist()],
-                speed.tolist(),
+                p.seg.tolist(),
+                p.start.tolist(),
+                p.centres.tolist(),
+                p.alpha.tolist(),
+                [tuple(map(tuple, pk)) for pk in p.pi.transpose(0, 2, 1).tolist()],
+                p.speed.tolist(),
                 strict=True,
             )
         )
@@ -270,7 +221,7 @@ class ClosestIndex:
                 ]
             best = self._piece(q, seg, a, h, beta, speed, 0, best, t)
         _, seg, u = best
-        return seg, u, math.dist(self._poly.scalar(0, seg, u), q)  # no underflow of f
+        return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # no underflow of f
 
     def _near_segments(self, q: tuple[float, ...]) -> list[PieceInfo]:
         """The pieces of every segment whose circle comes within the nearest segment
@@ -301,7 +252,9 @@ class ClosestIndex:
         return self._grid.cell(q)
 
     def _build_grid(self) -> PieceGrid:
-        return PieceGrid(self._centres, self._r, self._segs, PIECES, self._piece_info)
+        p = self._p
+        segs = (p.seg_centres, p.seg_radii)
+        return PieceGrid(p.centres, p.radii, segs, PIECES, self._piece_info)
 
     def _piece(
         self,
@@ -328,8 +281,8 @@ class ClosestIndex:
             f, g, gp = fg(flat, um, q)
             if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
                 best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
-            bound = _parabola_bound(f, g, low * PIECES * PIECES, guess * h, (1.0 - guess) * h)
-            if bound > _prune_level(best[0], f):
+            bound = parabola_bound(f, g, low * PIECES * PIECES, guess * h, (1.0 - guess) * h)
+            if bound > prune_level(best[0], f):
                 return best
             new = self._convex(q, seg, a, b, (um, f, g, gp))
             if new[0] <= best[0]:
@@ -414,280 +367,21 @@ class ClosestIndex:
 
     # -- batch -----------------------------------------------------------------------------
     def batch(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
-        """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``."""
-        m = Q.shape[0]
-        seg_out = np.zeros(m, dtype=np.intp)
-        u_out, d_out = np.zeros(m), np.zeros(m)
-        for start in range(0, m, BLOCK):
-            s, u, d = self._block(Q[start : start + BLOCK])
-            seg_out[start : start + BLOCK], u_out[start : start + BLOCK] = s, u
-            d_out[start : start + BLOCK] = d
-        return seg_out, u_out, d_out
-
-    def _pairs(self, Q: FloatArray) -> tuple[Any, Any]:
-        """``(query, piece)`` candidate pairs, one run of pairs a query: from the grid's
-        cells (2-D, once built) or from the segments near each query."""
-        m = Q.shape[0]
+        """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``
+        (:mod:`tweenlib.curves._closest_batch`, with the grid once the curve has been
+        asked ``GRID_AFTER_BATCH`` batch queries)."""
         if self._grid is None and self._complex:
-            self._asked_batch += m
+            self._asked_batch += Q.shape[0]
             if self._asked_batch >= GRID_AFTER_BATCH:
                 self._grid = self._build_grid()
-        if self._grid is None:
-            return self._segment_pairs(Q, np.arange(m))
-        inside = self._grid.inside(Q)
-        if inside.all():
-            return self._grid.pairs(Q)
-        rows_in, rows_out = np.flatnonzero(inside), np.flatnonzero(~inside)
-        qi, pk = self._grid.pairs(Q[rows_in])
-        qo, po = self._segment_pairs(Q, rows_out)
-        return np.concatenate([rows_in[qi], qo]), np.concatenate([pk, po])
+        return closest_batch(self._p, Q, self._grid, self.solve_piece)
 
-    def _segment_pairs(self, Q: FloatArray, rows: Any) -> tuple[Any, Any]:
-        """The pieces of the segments whose circles come within the nearest segment
-        centre (a curve point: an upper bound) of each of ``Q[rows]``."""
-        S, RS = self._segs
-        origin = S.mean(axis=0)  # centred: the squared-distance expansion cancels less
-        Qc, Sc = Q.take(rows, axis=0) - origin, S - origin
-        d2 = (Qc * Qc).sum(axis=1)[:, None] + (Sc * Sc).sum(axis=1)[None, :] - 2.0 * (Qc @ Sc.T)
-        d = np.sqrt(np.maximum(d2, 0.0))
-        # the expansion rounds by up to ~sqrt(eps)·size near d = 0: prune with slack
-        slack = 1e-6 * (float(np.abs(Sc).max()) + float(RS.max()) + 1e-300)
-        qi, si = np.nonzero(d - RS[None, :] <= (d.min(axis=1) + slack)[:, None])
-        pk = (si[:, None] * PIECES + np.arange(PIECES)[None, :]).ravel()
-        return rows[np.repeat(qi, PIECES)], pk
-
-    def _block(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
-        poly, C, R = self._poly, self._centres, self._r
-        # 1. Candidate pieces, pruned by their circles with exact differences.
-        qi, pk = self._pairs(Q)
-        q = Q.take(qi, axis=0)
-        e = q - C.take(pk, axis=0)
-        dist = np.sqrt(np.einsum("pd,pd->p", e, e))
-        new_query = np.r_[True, qi[1:] != qi[:-1]]  # one run a query
-        ub = np.minimum.reduceat(dist, np.flatnonzero(new_query))[np.cumsum(new_query) - 1]
-        keep = np.flatnonzero(dist - R[pk] <= ub * (1.0 + 1e-12))
-        qi, pk, q, e, ub = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0), ub[keep]
-        start, chord, inv, fat = (x.take(pk, axis=0) for x in self._caps)  # the capsules
-        w = e - start
-        t = np.clip(np.einsum("pd,pd->p", w, chord) * inv, 0.0, 1.0)
-        w -= t[:, None] * chord
-        keep = np.flatnonzero(np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12))
-        qi, pk, q, e = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0)
-        seg_all, a_all = self._pieces
-        seg, a = seg_all[pk], a_all[pk]
-        h = np.full(seg.size, 1.0 / PIECES)
-        beta = self._alpha.take(pk, axis=0) - np.einsum("pjd,pd->pj", self._pi.take(pk, axis=0), e)
-        coef_all = poly.coefs[0]
-        speeds = self._speed  # |dP/dw| bound of each piece, w over the whole piece
-        best = np.full(Q.shape[0], np.inf)  # per query, the least f found so far
-        found: list[tuple[Any, ...]] = []  # (query, segment, u, f) of solved rows
-        for depth in range(VECTOR_HALVINGS + 1):  # the scalar path's halving, on arrays
-            low = _columns(np.minimum, beta)
-            convex, concave = low > 0.0, _columns(np.maximum, beta) < 0.0
-            coef = coef_all.take(seg, axis=0)  # (rows, k1, dim)
-            ends = np.flatnonzero(concave)
-            if ends.size:
-                fa = _fg_rows(coef.take(ends, axis=0), a[ends], q.take(ends, axis=0))[0]
-                fb = _fg_rows(coef.take(ends, axis=0), a[ends] + h[ends], q.take(ends, axis=0))[0]
-                # (a tie goes as in _better: to b only where it is the segment's end u = 1)
-                take_a = (fa < fb) | ((fa == fb) & (a[ends] + h[ends] != 1.0))
-                uu = np.where(take_a, a[ends], a[ends] + h[ends])
-                found.append((qi[ends], seg[ends], uu, np.where(take_a, fa, fb)))
-            rows = np.flatnonzero(convex)
-            if rows.size:  # the centre, then Newton where the parabola bound allows
-                um = a[rows] + 0.5 * h[rows]
-                fm, gm, gpm = _fg_rows(coef.take(rows, axis=0), um, q.take(rows, axis=0))
-                found.append((qi[rows], seg[rows], um, fm))
-                np.minimum.at(best, qi[rows], fm)
-                curv = low.take(rows) * (PIECES * PIECES)
-                bound = _parabola_bound(fm, gm, curv, 0.5 * h[rows], 0.5 * h[rows])
-                go = np.flatnonzero(~(bound > _prune_level(best[qi[rows]], fm)))
-                rows = rows[go]
-                uu, ff = _convex_rows(
-                    coef.take(rows, axis=0),
-                    a[rows],
-                    a[rows] + h[rows],
-                    q.take(rows, axis=0),
-                    (um[go], fm[go], gm[go], gpm[go]),
-                )
-                found.append((qi[rows], seg[rows], uu, ff))
-            more = np.flatnonzero(~(convex | concave))
-            if not more.size:
-                break
-            mid = a[more] + 0.5 * h[more]  # keep the centre as a candidate, then halve
-            fm = _fg_rows(coef.take(more, axis=0), mid, q.take(more, axis=0))[0]
-            found.append((qi[more], seg[more], mid, fm))
-            if depth == 0:  # and the ends, as the scalar path does
-                for end in (a[more], a[more] + h[more]):
-                    found.append(
-                        (
-                            qi[more],
-                            seg[more],
-                            end,
-                            _fg_rows(coef.take(more, axis=0), end, q.take(more, axis=0))[0],
-                        )
-                    )
-            for r in found[-5:]:
-                np.minimum.at(best, r[0], r[3])
-            left, right = _halves_rows(beta.take(more, axis=0))
-            qi, seg, pk = _twice(qi, more), _twice(seg, more), _twice(pk, more)
-            q = _twice(q, more)
-            a = np.concatenate([a[more], mid])
-            h = np.concatenate([h[more], h[more]]) * 0.5
-            beta = np.concatenate([left, right])
-            # a half whose points are all farther than its query's best point is skipped:
-            # |P − P(centre)| <= speed · h / 2 about the half's centre (the scalar prune)
-            fc = _fg_rows(coef_all.take(seg, axis=0), a + 0.5 * h, q)[0]
-            gap = np.sqrt(fc) - (0.5 * PIECES) * speeds[pk] * h
-            near = np.flatnonzero((gap <= 0.0) | (gap * gap <= best[qi]))
-            qi, seg, q, pk, a, h, beta = (
-                x.take(near, axis=0) for x in (qi, seg, q, pk, a, h, beta)
-            )
-            if not qi.size:
-                break
-        else:  # still neither convex nor concave: the scalar halving takes them
-            for k in range(qi.size):
-                speed = float(speeds[pk[k]]) * float(h[k]) * PIECES  # |dP/dw| bound
-                solved = self._piece(
-                    tuple(q[k].tolist()),
-                    int(seg[k]),
-                    float(a[k]),
-                    float(h[k]),
-                    beta[k].tolist(),
-                    speed,
-                    0,
-                    (math.inf, 0, 0.0),
-                )
-                found.append(
-                    (
-                        qi[k : k + 1],
-                        np.array([solved[1]]),
-                        np.array([solved[2]]),
-                        np.array([solved[0]]),
-                    )
-                )
-        cols: list[Any] = [np.concatenate([r[i] for r in found]) for i in range(4)]
-        qi, seg, u, f = cols
-        # per query, the pair of least f (ties as _better: an end, then the earliest); the
-        # sort only where a query has several (measured: sorting all costs a fifth)
-        least = np.full(Q.shape[0], np.inf)
-        np.minimum.at(least, qi, f)
-        hit = np.flatnonzero(f == least[qi])
-        qi, seg, u = qi[hit], seg[hit], u[hit]
-        if qi.size > Q.shape[0]:  # ties
-            order = np.lexsort((u, seg, (u != 0.0) & (u != 1.0), qi))
-            first = np.ones(order.size, dtype=bool)
-            first[1:] = qi[order][1:] != qi[order][:-1]
-            pick = order[first]
-            qi, seg, u = qi[pick], seg[pick], u[pick]
-        seg_q, u_q = np.empty(Q.shape[0], dtype=seg.dtype), np.empty(Q.shape[0])
-        seg_q[qi], u_q[qi] = seg, u
-        seg, u = seg_q, u_q
-        diff = self._poly.batch(0, seg, u) - Q
-        return seg, u, _columns(np.hypot, diff) if Q.shape[1] > 1 else np.abs(diff[:, 0])
-
-
-def _capsules(
-    ctrl: FloatArray, radius: FloatArray
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """``(start, chord, 1/|chord|², fat)`` of each piece from its control points about
-    its centre ``(K, k, dim)``: the piece lies in their hull, so within ``fat`` (the
-    farthest control point's distance from the chord) of the chord from its first to its
-    last control point, and ``dist(q, chord) − fat`` bounds its distance from below."""
-    start = ctrl[:, 0]
-    chord = ctrl[:, -1] - start
-    length2 = (chord * chord).sum(axis=1)
-    inv = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > 0.0)
-    w = ctrl - start[:, None]
-    t = np.clip((w * chord[:, None]).sum(axis=2) * inv[:, None], 0.0, 1.0)
-    off = w - t[:, :, None] * chord[:, None]
-    fat = np.sqrt((off * off).sum(axis=2)).max(axis=1) * (1.0 + 1e-9) + 1e-12 * radius
-    return start, chord, inv, fat
-
-
-def _point_list(points: FloatArray) -> list[Any]:
-    """Rows of ``points`` as complex numbers in 2-D, else as tuples (scalar distances)."""
-    if points.shape[1] == 2:
-        out: list[Any] = np.ascontiguousarray(points).view(np.complex128)[:, 0].tolist()
-        return out
-    return [tuple(p) for p in points.tolist()]
-
-
-def _columns(reduce: np.ufunc, x: FloatArray) -> FloatArray:
-    """``reduce`` (``np.minimum``, ``np.maximum``, ``np.hypot``) over each row of ``x``
-    ``(m, k)``, one column at a time (measured: a tenth of the time of numpy's reduction
-    along a short last axis)."""
-    out: FloatArray = x[:, 0].copy()
-    for j in range(1, x.shape[1]):
-        reduce(out, x[:, j], out=out)
-    return out
-
-
-def _twice(x: Any, rows: Any) -> Any:
-    """``x[rows]`` twice over (the two halves of each row)."""
-    half = x.take(rows, axis=0)
-    return np.concatenate([half, half])
-
-
-def _halves_rows(beta: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """:func:`_halves` on rows of Bernstein coefficients ``(m, k)``."""
-    left, right = [beta[:, 0]], [beta[:, -1]]
-    row = beta
-    while row.shape[1] > 1:
-        row = 0.5 * (row[:, :-1] + row[:, 1:])
-        left.append(row[:, 0])
-        right.append(row[:, -1])
-    return np.stack(left, axis=1), np.stack(right[::-1], axis=1)
-
-
-def _shift_to_unit(taylor: FloatArray) -> FloatArray:
-    """Power coefficients in ``w`` of a polynomial given in ``v = 2w − 1`` (rows (K, k, dim))."""
-    k = taylor.shape[1]
-    M = np.zeros((k, k))  # (2w − 1)^j = Σ_i C(j, i) 2^i (−1)^(j−i) w^i
-    for j in range(k):
-        for i in range(j + 1):
-            M[i, j] = math.comb(j, i) * 2.0**i * (-1.0) ** (j - i)
-    out: FloatArray = np.einsum("ij,kjd->kid", M, taylor)
-    return out
-
-
-def _product(x: FloatArray, y: FloatArray) -> FloatArray:
-    """``Σ_d x_d(w) y_d(w)`` as power coefficients ``(K, n + m − 1, 1)``."""
-    out = np.zeros((x.shape[0], x.shape[1] + y.shape[1] - 1, 1))
-    for i in range(x.shape[1]):
-        for j in range(y.shape[1]):
-            out[:, i + j, 0] += (x[:, i] * y[:, j]).sum(axis=1)
-    return out
-
-
-def _pad(c: FloatArray, k: int) -> FloatArray:
-    """Power coefficients padded with zero rows to ``k`` (the same polynomial)."""
-    out = np.zeros((c.shape[0], k, c.shape[2]))
-    out[:, : c.shape[1]] = c
-    return out
-
-
-def _converged_rows(step: FloatArray, prev: FloatArray, u: FloatArray) -> Any:
-    """Newton has converged: the step, or the next one it predicts (quadratic
-    convergence: ``|step|³ / prev²`` from the last two Newton steps; ``prev = 0`` when
-    the last was not one), is below rounding at ``u`` (the scalar path has it inline)."""
-    tol = NEWTON_TOL * np.maximum(1.0, np.abs(u))
-    return (np.abs(step) <= tol) | ((prev != 0.0) & (np.abs(step) ** 3 <= tol * prev * prev))
-
-
-def _parabola_bound(f: Any, g: Any, curv: Any, before: Any, after: Any) -> Any:
-    """A lower bound of ``f`` over ``[m − before, m + after]`` from ``f``, ``g = f'/2`` at
-    ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the remainder
-    bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
-    x = -g / curv
-    x = min(max(x, -before), after) if isinstance(x, float) else np.clip(x, -before, after)
-    return f + x * (2.0 * g + curv * x)
-
-
-def _prune_level(best: Any, f: Any) -> Any:
-    """A piece whose lower bound passes this is skipped: the best ``f`` found, with slack
-    for the rounding of the bound (relative to the best and to the centre's ``f``)."""
-    return best * (1.0 + 1e-9) + 1e-12 * f
+    def solve_piece(
+        self, q: tuple[float, ...], seg: int, a: float, h: float, beta: list[float], speed: float
+    ) -> tuple[float, int, float]:
+        """``(f, segment, u)`` minimising ``f`` over ``[a, a + h]`` of segment ``seg`` alone,
+        by the scalar path's halving (what the batch path leaves it)."""
+        return self._piece(q, seg, a, h, beta, speed, 0, (math.inf, 0, 0.0))
 
 
 def _halves(beta: list[float]) -> tuple[list[float], list[float]]:
@@ -711,90 +405,3 @@ def _better(
     key_new = (new[2] not in (0.0, 1.0), new[1], new[2])
     key_best = (best[2] not in (0.0, 1.0), best[1], best[2])
     return new if key_new < key_best else best
-
-
-def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray, ...]:
-    """:func:`fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u`` ``(m,)``, ``q`` ``(m, dim)``.
-
-    The same Horner steps, with the first (whose derivative terms are still zero) done
-    by hand: a quarter fewer passes over the rows."""
-    deg = coef.shape[1] - 1
-    f = np.zeros(u.shape)
-    g = np.zeros(u.shape)
-    gp = np.zeros(u.shape)
-    for d in range(coef.shape[2]):
-        v = coef[:, deg, d]  # after the first step: P' so far, P'' / 2 zero
-        p = v * u + coef[:, deg - 1, d]
-        acc: Any = 0.0
-        for k in range(deg - 2, -1, -1):
-            acc = acc * u + v
-            v = v * u + p
-            p = p * u + coef[:, k, d]
-        e = p - q[:, d]
-        f += e * e
-        g += e * v
-        gp += v * v + 2.0 * e * acc
-    return f, g, gp
-
-
-def _convex_rows(
-    coef: FloatArray,
-    a: FloatArray,
-    b: FloatArray,
-    q: FloatArray,
-    start: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-) -> tuple[FloatArray, FloatArray]:
-    """:meth:`ClosestIndex._convex` on rows from ``start`` = ``(u, f, g, g')`` at their
-    middles: the end on the side ``g`` points to is tested (the minimum is there when
-    ``g`` does not change sign on that half), then Newton on the shrinking set of rows
-    that have not converged."""
-    u, f, g, gp = (np.array(x, dtype=float) for x in start)
-    left = g > 0.0
-    end = np.where(left, a, b)
-    fe, ge, _ = _fg_rows(coef, end, q)
-    at_end = (g != 0.0) & np.where(left, ge >= 0.0, ge <= 0.0)
-    u[at_end], f[at_end] = end[at_end], fe[at_end]
-    pos = np.flatnonzero(~at_end & (g != 0.0))
-    lo, hi = np.where(left, a, u)[pos], np.where(left, u, b)[pos]
-    x, g, gp = u[pos], g[pos], gp[pos]
-    ca, qa = coef.take(pos, axis=0), q.take(pos, axis=0)
-    prev = np.zeros(pos.size)
-    for _ in range(MAX_ITER):
-        if not pos.size:
-            break
-        hi = np.where(g > 0.0, x, hi)
-        lo = np.where(g < 0.0, x, lo)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            nxt = x - g / gp
-        newton = (lo < nxt) & (nxt < hi)
-        nxt = np.where(newton, nxt, 0.5 * (lo + hi))
-        live = np.flatnonzero((g != 0.0) & (nxt != x))
-        step = (nxt - x)[live]
-        pos, x, lo, hi, ca, qa = (
-            pos[live],
-            nxt[live],
-            lo[live],
-            hi[live],
-            ca.take(live, axis=0),
-            qa.take(live, axis=0),
-        )
-        fx, g, gp = _fg_rows(ca, x, qa)
-        u[pos], f[pos] = x, fx
-        going = np.flatnonzero(~_converged_rows(step, prev[live], x))
-        prev = np.where(newton[live], step, 0.0)[going]
-        pos, x, lo, hi, ca, qa = (
-            pos[going],
-            x[going],
-            lo[going],
-            hi[going],
-            ca.take(going, axis=0),
-            qa.take(going, axis=0),
-        )
-        g, gp = g[going], gp[going]
-    for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
-        close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
-        if close.size:
-            fe = _fg_rows(coef.take(close, axis=0), end[close], q.take(close, axis=0))[0]
-            take = fe <= f[close]
-            u[close[take]], f[close[take]] = end[close[take]], fe[take]
-    return u, f

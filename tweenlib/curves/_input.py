@@ -27,13 +27,15 @@ def read_only(arr: FloatArray) -> FloatArray:
 
 def _coords(name: str, p: Any) -> tuple[float, ...]:
     """One point as a tuple of finite floats."""
-    if isinstance(p, (str, bytes)) or not isinstance(p, Iterable):
+    if type(p) is tuple or type(p) is list:  # the common case, without the ABC check
+        pass
+    elif isinstance(p, (str, bytes)) or not isinstance(p, Iterable):
         if isinstance(p, (int, float, np.integer, np.floating)) and not isinstance(p, bool):
             p = (p,)  # a bare number is a 1-D point
         else:
             raise TypeError(f"{name} must be a point (a sequence of numbers), got {short(p)}")
     try:
-        xs = tuple(float(x) for x in p)
+        xs = tuple(map(float, p))
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{name} must hold numbers, got {short(p)}") from exc
     if not xs:
