@@ -281,6 +281,8 @@ class ClosestIndex:
             f, g, gp = fg(flat, um, q)
             if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
                 best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
+            if (g >= 0.0) if guess == 0.0 else (g <= 0.0) if guess == 1.0 else False:
+                return best  # at an end, g points out of the piece: g' > 0, so that end
             bound = parabola_bound(f, g, low * PIECES * PIECES, guess * h, (1.0 - guess) * h)
             if bound > prune_level(best[0], f):
                 return best
