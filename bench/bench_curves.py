@@ -518,7 +518,10 @@ def _closest(ours: Any, P: Any) -> str:
         "convexity certified by the Bernstein coefficients of g' and Newton on (P − q)·P' "
         "guarded by a bracket. The scalar path takes its candidate pieces from a grid of "
         "per-cell lists, built (about 30 ms here) once a curve has answered 64 scalar "
-        "queries; before that, from the segments' circles."
+        "queries; before that, from the segments' circles. The batch path gathers its "
+        "(query, piece) pairs from the same grid once the curve has answered 16384 batch "
+        "queries (here it is built by then) and runs the scalar path's tests and Newton "
+        "steps on arrays, 4096 queries a block."
     )
 
 

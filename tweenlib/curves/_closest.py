@@ -196,7 +196,6 @@ class ClosestIndex:
         best = (math.inf, 0, 0.0)  # (f, segment, u)
         h = 1.0 / PIECES
         chords = self._chords
-        t = 0.5
         for low, k in cands:
             if low > 0.0 and low * low > best[0] * (1.0 + 1e-12):
                 break
@@ -219,7 +218,7 @@ class ClosestIndex:
                     al - sum(x * y for x, y in zip(e, p, strict=True))
                     for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
                 ]
-            best = self._piece(q, seg, a, h, beta, speed, 0, best, t)
+            best = self._piece(q, seg, a, h, beta, speed, 0, best)
         _, seg, u = best
         return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # no underflow of f
 
@@ -266,24 +265,19 @@ class ClosestIndex:
         speed: float,
         depth: int,
         best: tuple[float, int, float],
-        guess: float = 0.5,
     ) -> tuple[float, int, float]:
         """The best of ``best`` and the minimum over ``[a, a + h]`` of segment ``seg``:
         ``beta`` holds the Bernstein coefficients of ``g'`` there and ``speed`` bounds
-        ``|dP/dw|`` in the units of the width (module docstring). A convex piece starts
-        from ``a + guess · h`` (the query's projection on the chord, when known: nearer the
-        root than the middle, one Newton step fewer)."""
+        ``|dP/dw|`` in the units of the width (module docstring)."""
         fg, flat = self._fg, self._flat[seg]
         b = a + h
         low = min(beta)
-        if low > 0.0:  # convex: the guess, then Newton unless the parabola bound is past
-            um = a + guess * h
+        if low > 0.0:  # convex: the centre, then Newton unless the parabola bound is past
+            um = a + 0.5 * h
             f, g, gp = fg(flat, um, q)
             if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
                 best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
-            if (g >= 0.0) if guess == 0.0 else (g <= 0.0) if guess == 1.0 else False:
-                return best  # at an end, g points out of the piece: g' > 0, so that end
-            bound = parabola_bound(f, g, low * PIECES * PIECES, guess * h, (1.0 - guess) * h)
+            bound = parabola_bound(f, g, low * PIECES * PIECES, 0.5 * h)
             if bound > prune_level(best[0], f):
                 return best
             new = self._convex(q, seg, a, b, (um, f, g, gp))

@@ -130,7 +130,7 @@ def _block(
             found.append((qi[rows], seg[rows], um, fm))
             np.minimum.at(best, qi[rows], fm)
             curv = low.take(rows) * (PIECES * PIECES)
-            bound = parabola_bound(fm, gm, curv, 0.5 * h[rows], 0.5 * h[rows])
+            bound = parabola_bound(fm, gm, curv, 0.5 * h[rows])
             go = np.flatnonzero(~(bound > prune_level(best[qi[rows]], fm)))
             rows = rows[go]
             uu, ff = _convex_rows(

@@ -104,12 +104,12 @@ class Pieces:
         ).max(axis=1)
 
 
-def parabola_bound(f: Any, g: Any, curv: Any, before: Any, after: Any) -> Any:
-    """A lower bound of ``f`` over ``[m − before, m + after]`` from ``f``, ``g = f'/2`` at
-    ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the remainder
-    bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
+def parabola_bound(f: Any, g: Any, curv: Any, half: Any) -> Any:
+    """A lower bound of ``f`` over ``[m − half, m + half]`` from ``f``, ``g = f'/2`` at the
+    middle ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the
+    remainder bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
     x = -g / curv
-    x = min(max(x, -before), after) if isinstance(x, float) else np.clip(x, -before, after)
+    x = min(max(x, -half), half) if isinstance(x, float) else np.clip(x, -half, half)
     return f + x * (2.0 * g + curv * x)
 
 
