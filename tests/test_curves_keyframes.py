@@ -148,6 +148,13 @@ def test_time_lookup_matches_a_binary_search(
         assert keys.locate(xi) == (i, ui)
 
 
+def test_time_lookup_over_a_subnormal_span() -> None:
+    """Times 5e-324 apart (the grid's scale overflows) still find their segments."""
+    keys = KeyTimes("times", [0.0, 5e-324, 1e-323], 3)
+    idx, u = keys.locate_batch(np.array([0.0, 5e-324, 1e-323]))
+    assert idx.tolist() == [0, 1, 1] and u.tolist() == [0.0, 0.0, 1.0]
+
+
 def test_scalar_path_makes_no_numpy_call() -> None:
     """at_time at a float stays in pure Python."""
     s = CatmullRom([(0, 0), (1, 2), (3, 1)], times=[0.0, 0.5, 2.0])

@@ -79,6 +79,8 @@ class KeyTimes:
         # the grid of locate_in_range: GRID cells a segment; next[i] = times[i + 1], +inf last
         lo, hi = self._list[0], self._list[-1]
         self._scale = GRID * self._n / (hi - lo)
+        if not math.isfinite(self._scale):  # a subnormal span: one cell, stepped through
+            self._scale = 0.0
         # Each inner time's cell by the very float operations the query runs: they are
         # monotone in x, so a time in a lower cell than x's is <= x and one in a higher cell
         # is > x. A cell's start segment counts the times in the cells below it; those in
