@@ -160,6 +160,7 @@ def _weighted_powers(k1: int) -> npt.NDArray[np.complex128]:
 #: half of ``ndarray.sum`` on arrays this small (more intervals: ``sum``).
 _ONES = np.ones((16, MESH_NODES))
 _ONES.setflags(write=False)
+_ONES_ROWS = tuple(_ONES[:n] for n in range(len(_ONES) + 1))  # (slicing costs a call)
 
 
 #: A generated function: (complex velocity coefficients, mesh) -> one row per interval.
@@ -191,8 +192,10 @@ def taylor_rows_fn(k1: int) -> TaylorRowsFn:
     ]
     lines += [f"        h{k + 1} = h{k} * h1" for k in range(1, k1)]  # real powers of h
     lines += [f"        t{k} = w{k}" for k in range(k1)]
+    if n:
+        lines.append("        if a:  # (at a = 0 the Taylor coefficients are w's own)")
     for i in range(n):  # pass i leaves t_i final (the i-th Taylor coefficient)
-        lines += [f"        t{k} = t{k} + a * t{k + 1}" for k in range(n - 1, i - 1, -1)]
+        lines += [f"            t{k} = t{k} + a * t{k + 1}" for k in range(n - 1, i - 1, -1)]
     scaled = [f"t{k} * h{k + 1}" for k in range(k1)]
     lines.append(f"        append(({', '.join(scaled)},))")
     lines.append("    return out")
@@ -220,12 +223,15 @@ def curve_length(poly: PiecewisePoly) -> float:
         return _halving_length(poly)
     k1 = poly.deg  # coefficients of the velocity
     make_rows = taylor_rows_fn(k1)
-    velocities = _complex_velocities(poly)
-    if len(velocities) == 1:  # one curve: its roots decide at once
-        rows = make_rows(velocities[0], singularity_mesh(_roots(velocities[0])))
+    velocity = _complex_fn(k1, poly.dim)  # w = x' + i y' of a segment
+    flats = poly.flats[1]
+    if len(flats) == 1:  # one curve: its roots decide at once
+        w = velocity(flats[0])
+        rows = make_rows(w, singularity_mesh(_roots(w)))
     else:
         rows = []
-        for w in velocities:
+        for flat in flats:
+            w = velocity(flat)
             if _no_root_near(w):  # cheaper than the roots
                 rows += make_rows(w, [0.0, 1.0])
             else:
@@ -233,18 +239,14 @@ def curve_length(poly: PiecewisePoly) -> float:
     # every interval's rule in one product (the weights inside, module docstring)
     speeds = np.abs(np.array(rows).dot(_weighted_powers(k1)))
     n = len(rows)
-    return float(np.vdot(speeds, _ONES[:n]) if n <= len(_ONES) else speeds.sum())
-
-
-def _complex_velocities(poly: PiecewisePoly) -> list[tuple[complex, ...]]:
-    """``w_k = x'_k + i y'_k`` per segment (lowest power first; ``y' = 0`` in 1-D)."""
-    return list(map(_complex_fn(poly.deg, poly.dim), poly.flats[1]))
+    return float(np.vdot(speeds, _ONES_ROWS[n]) if n < len(_ONES_ROWS) else speeds.sum())
 
 
 @lru_cache(maxsize=16)
 def _complex_fn(k1: int, dim: int) -> Callable[[tuple[float, ...]], tuple[complex, ...]]:
-    """A generated ``flat velocity coefficients -> (w_0, ..., w_{k1-1})`` for ``dim`` 1 or
-    2 (measured: 40 % less than slicing and mapping ``complex`` on one segment)."""
+    """A generated ``flat velocity coefficients -> (w_0, ..., w_{k1-1})``, ``w_k = x'_k +
+    i y'_k`` (lowest power first; ``y' = 0`` in 1-D), for ``dim`` 1 or 2 (measured: 40 %
+    less than slicing and mapping ``complex`` on one segment)."""
     parts = [
         f"complex(f[{k}], f[{k1 + k}])" if dim == 2 else f"complex(f[{k}])" for k in range(k1)
     ]
