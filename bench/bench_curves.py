@@ -506,11 +506,13 @@ def _closest(ours: Any, P: Any) -> str:
             ratio(one, roots),
         ],
     ]
-    goal = "met" if one <= 10e-6 and batch <= 2e-6 else "NOT met"
+    goal_one = "met" if one <= 10e-6 else "NOT met"
+    goal_batch = "met" if batch <= 2e-6 else "NOT met"
     return (
         "### Closest point on the 50-point spline\n\n"
         + table(["call", "µs", "ours / this"], rows)
-        + f"\n\nGoal ≤ 10 µs a query and ≤ 2 µs a query in a batch of 1e4: {goal}. "
+        + f"\n\nGoal ≤ 10 µs a query: {goal_one}; ≤ 2 µs a query in a batch of 1e4: "
+        f"{goal_batch}. "
         f"Ours is never farther than a dense brute force (2e4 samples a segment) by more than "
         f"{err:.1e} (negative: closer) over 40 queries, random in the box around the curve "
         "plus 20. Pieces pruned by centre and radius, then by a capsule about their chord, "
