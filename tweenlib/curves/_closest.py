@@ -38,8 +38,12 @@ prune for a query anywhere in it. Outside the grid, before it, and in other dime
 they come from the segments' circles (centre ``P(1/2)``, radius to the farthest control
 point). Each piece also has a capsule: the hull of its control points lies within
 ``fat`` of the chord from the first to the last, so ``dist(q, chord) − fat`` is a second,
-tighter lower bound, tested before a piece is visited. The batch path runs the same tests
-and Newton steps on arrays of (query, piece) pairs, a block of queries at a time.
+tighter lower bound, tested before a piece is visited. The batch path
+(:mod:`tweenlib.curves._closest_batch`) runs the same tests and Newton steps on arrays of
+(query, piece) pairs, a block of queries at a time, taking its candidates from the same grid
+once the curve has answered ``GRID_AFTER_BATCH`` batch queries. The pieces' data and the
+bounds both paths test are in :mod:`tweenlib.curves._closest_pieces`, the grid in
+:mod:`tweenlib.curves._closest_grid`.
 """
 
 from __future__ import annotations
@@ -49,31 +53,30 @@ import math
 from functools import lru_cache
 from typing import Any
 
-import numpy as np
-
-from tweenlib.curves._poly import PiecewisePoly, bezier_from_power
+from tweenlib.curves._closest_batch import closest_batch
+from tweenlib.curves._closest_grid import PieceGrid
+from tweenlib.curves._closest_pieces import (
+    MAX_DEPTH,
+    MAX_ITER,
+    NEWTON_TOL,
+    PIECES,
+    SNAP,
+    Pieces,
+    parabola_bound,
+    point_list,
+    prune_level,
+)
+from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.typing import FloatArray
 
-__all__ = ["MAX_DEPTH", "PIECES", "ClosestIndex"]
+__all__ = ["ClosestIndex", "fg_fn"]
 
-#: Pieces a segment is cut into for the bounds (measured: 4 balances pruning and visits).
-PIECES = 8
-#: Halvings of a piece that is neither convex nor concave, at most.
-MAX_DEPTH = 40
-#: Newton steps at most (the bracket halves whenever a step leaves it).
-MAX_ITER = 60
-#: Queries a block of the batch path (keeps the distance matrix in cache).
-BLOCK = 1024
-#: Cells a side of the scalar path's grid at most, and its build work (cells × pieces).
-GRID = 96
-GRID_WORK = 4_000_000
 #: Scalar queries answered without the grid before it is built (it costs about a
 #: thousand queries' time on a 50-point spline: a curve asked a few times never builds it).
 GRID_AFTER = 64
-#: A Newton result this close to an end (× the piece width) is compared with the end.
-SNAP = 1e-6
-#: Halvings the batch path makes on arrays before the scalar halving takes what is left.
-VECTOR_HALVINGS = 8
+#: Batch queries answered without the grid before it is built (it costs about the time of
+#: a batch of ten thousand; with it a batch costs half).
+GRID_AFTER_BATCH = 16_384
 
 #: A piece for the scalar prune: (centre, radius, index), the centre complex in 2-D.
 PieceInfo = tuple[Any, float, int]
@@ -116,67 +119,34 @@ def fg_fn(deg: int, dim: int) -> FgFn:
 
 
 class ClosestIndex:
-    """Pieces, centres, radii and the ``g'`` certificates of one piecewise polynomial."""
+    """The pieces of one piecewise polynomial (:class:`~._closest_pieces.Pieces`), their
+    scalar-path copies as Python numbers, and the grid once built."""
 
     __slots__ = (
-        "_alpha",
         "_asked",
-        "_caps",
-        "_centres",
+        "_asked_batch",
         "_chords",
         "_complex",
         "_fg",
         "_flat",
         "_grid",
-        "_mid",
-        "_pi",
+        "_p",
         "_piece_info",
-        "_pieces",
-        "_poly",
-        "_r",
         "_rows",
         "_seg_pts",
         "_seg_r",
-        "_segs",
-        "_speed",
     )
 
     def __init__(self, poly: PiecewisePoly) -> None:
-        self._poly = poly
-        n, deg, dim = poly.n_seg, poly.deg, poly.dim
-        seg = np.repeat(np.arange(n), PIECES)
-        a = np.tile(np.arange(PIECES) / PIECES, n)
-        h = 1.0 / PIECES
-        mid = a + 0.5 * h
-        # The piece's own power form in w in [0, 1] about its centre: P(a + h w) − c.
-        centres = np.ascontiguousarray(poly.batch(0, seg, mid, ends=False))
-        local = np.stack(
-            [
-                poly.batch(k, seg, mid, ends=False) * ((0.5 * h) ** k / math.factorial(k))
-                for k in range(deg + 1)
-            ],
-            axis=1,
-        )  # Taylor at the centre in v = 2w − 1 ∈ [−1, 1]
-        local[:, 0] = 0.0
-        rel = _shift_to_unit(local)  # power form in w of P − c
-        ctrl = bezier_from_power(rel)  # the piece's control points about its centre
-        self._r = np.sqrt((ctrl**2).sum(axis=2)).max(axis=1)
-        self._caps = _capsules(ctrl, self._r)
-        vel = rel[:, 1:] * np.arange(1, deg + 1)[None, :, None]  # dP/dw
-        speed = np.sqrt((bezier_from_power(vel) ** 2).sum(axis=2)).max(axis=1)  # >= |dP/dw|
-        acc = vel[:, 1:] * np.arange(1, deg)[None, :, None]  # d²P/dw²
-        top = 2 * deg - 2  # degree of g'
-        alpha = _product(vel, vel) + _product(rel, acc) if deg > 1 else _product(vel, vel)
-        self._alpha = bezier_from_power(_pad(alpha, top + 1))[:, :, 0]  # (K, top + 1)
-        self._pi = bezier_from_power(_pad(acc, top + 1))  # (K, top + 1, dim)
-        self._centres = centres
+        p = self._p = Pieces(poly)
+        dim = poly.dim
         self._complex = dim == 2
-        start, chord, inv, fat = self._caps
+        start, chord, inv, fat = p.caps
         self._chords = (
             list(
                 zip(
-                    _point_list(centres + start),
-                    _point_list(chord),
+                    point_list(p.centres + start),
+                    point_list(chord),
                     inv.tolist(),
                     fat.tolist(),
                     strict=True,
@@ -185,39 +155,25 @@ class ClosestIndex:
             if dim == 2
             else None
         )
-        self._mid = (
-            centres,
-            poly.batch(1, seg, mid, ends=False),
-        )
-        self._pieces = (seg, a)
-        self._speed = speed
-        # Segment circles for the first cut of the batch path: centre P(1/2), radius to
-        # the farthest Bezier control point.
-        seg_ids = np.arange(n)
-        seg_centres = np.ascontiguousarray(poly.batch(0, seg_ids, np.full(n, 0.5), ends=False))
-        seg_ctrl = bezier_from_power(poly.coefs[0])
-        self._segs = (
-            seg_centres,
-            np.sqrt(((seg_ctrl - seg_centres[:, None]) ** 2).sum(axis=2)).max(axis=1),
-        )
         # the scalar path's copies: complex numbers in 2-D (one abs a distance), else tuples
         self._piece_info: list[PieceInfo] = list(
-            zip(_point_list(centres), self._r.tolist(), range(centres.shape[0]), strict=True)
+            zip(point_list(p.centres), p.radii.tolist(), range(p.centres.shape[0]), strict=True)
         )
-        self._seg_pts = _point_list(self._segs[0])
-        self._seg_r = self._segs[1].tolist()
+        self._seg_pts = point_list(p.seg_centres)
+        self._seg_r = p.seg_radii.tolist()
         self._asked = 0  # scalar queries before the grid is built
-        self._grid: tuple[float, float, float, int, list[list[PieceInfo]]] | None = None
-        self._fg = fg_fn(deg, dim)
+        self._grid: PieceGrid | None = None
+        self._asked_batch = 0  # batch queries before the grid is built
+        self._fg = fg_fn(poly.deg, dim)
         self._flat = poly.flats[0]
         self._rows = list(
             zip(
-                seg.tolist(),
-                a.tolist(),
-                centres.tolist(),
-                self._alpha.tolist(),
-                [tuple(map(tuple, pk)) for pk in self._pi.transpose(0, 2, 1).tolist()],
-                speed.tolist(),
+                p.seg.tolist(),
+                p.start.tolist(),
+                p.centres.tolist(),
+                p.alpha.tolist(),
+                [tuple(map(tuple, pk)) for pk in p.pi.transpose(0, 2, 1).tolist()],
+                p.speed.tolist(),
                 strict=True,
             )
         )
@@ -246,24 +202,25 @@ class ClosestIndex:
             if chords is not None:  # the capsule about the chord, a tighter lower bound
                 start, chord, inv, fat = chords[k]
                 w = z - start
-                t = min(max((w.real * chord.real + w.imag * chord.imag) * inv, 0.0), 1.0)
+                t = (w.real * chord.real + w.imag * chord.imag) * inv
+                t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t  # (min/max calls cost more)
                 gap = abs(w - t * chord) - fat
                 if gap > 0.0 and gap * gap > best[0] * (1.0 + 1e-12):
                     continue
             seg, a, c, alpha, pi, speed = self._rows[k]
-            e = [x - y for x, y in zip(q, c, strict=True)]
-            if len(e) == 2:
-                e0, e1 = e
+            if chords is not None:  # 2-D
+                e0, e1 = q[0] - c[0], q[1] - c[1]
                 px, py = pi
                 beta = [al - e0 * x - e1 * y for al, x, y in zip(alpha, px, py, strict=True)]
             else:
+                e = [x - y for x, y in zip(q, c, strict=True)]
                 beta = [
                     al - sum(x * y for x, y in zip(e, p, strict=True))
                     for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
                 ]
             best = self._piece(q, seg, a, h, beta, speed, 0, best)
         _, seg, u = best
-        return seg, u, math.dist(self._poly.scalar(0, seg, u), q)  # no underflow of f
+        return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # no underflow of f
 
     def _near_segments(self, q: tuple[float, ...]) -> list[PieceInfo]:
         """The pieces of every segment whose circle comes within the nearest segment
@@ -284,66 +241,19 @@ class ClosestIndex:
         ]
 
     def _cell(self, q: tuple[float, ...]) -> list[PieceInfo] | None:
-        """The pieces that can hold the nearest point of any query in ``q``'s cell of a
-        grid over the 2-D curve's box (built at the ``GRID_AFTER``-th query), or None
-        outside it (or before).
-
-        For the cell's centre ``x`` and half-diagonal ``s``, a query in the cell has
-        ``lb_k(q) >= lb_k(x) − s`` and an upper bound ``<= ub(x) + s``: only pieces with
-        ``lb_k(x) − s <= ub(x) + s`` can pass the per-query prune."""
+        """The pieces listed for ``q``'s cell of the grid (:mod:`._closest_grid`, built at
+        the ``GRID_AFTER``-th scalar query), or None outside it (or before)."""
         if self._grid is None:  # built once the curve has been asked often enough
             self._asked += 1
             if self._asked < GRID_AFTER:
                 return None
             self._grid = self._build_grid()
-        x0, y0, inv, n, cells = self._grid
-        i, j = (q[0] - x0) * inv, (q[1] - y0) * inv
-        if 0.0 <= i < n and 0.0 <= j < n:
-            return cells[int(i) * n + int(j)]
-        return None
+        return self._grid.cell(q)
 
-    def _build_grid(self) -> tuple[float, float, float, int, list[list[PieceInfo]]]:
-        """Cells over the curve's box widened by half its size each way (module docs)."""
-        C, R = self._centres, self._r
-        lo, hi = (C - R[:, None]).min(axis=0), (C + R[:, None]).max(axis=0)
-        size = float((hi - lo).max()) or 1.0
-        n = int(min(GRID, max(4, math.sqrt(GRID_WORK / C.shape[0]))))
-        width = 2.0 * size / n
-        origin = 0.5 * (lo + hi) - size
-        ticks = origin[None, :] + width * (np.arange(n)[:, None] + 0.5)
-        X = np.stack(np.meshgrid(ticks[:, 0], ticks[:, 1], indexing="ij"), axis=-1)
-        X = X.reshape(-1, 2)
-        half_diag = width * math.sqrt(0.5) * (1.0 + 1e-9)
-        slack = 1e-9 * width
-
-        def near(d: FloatArray, r: FloatArray, ub: FloatArray) -> Any:
-            """Pieces or segments that can pass the prune for a query in the cell."""
-            return d - r - half_diag <= (ub * (1.0 + 1e-9) + slack + half_diag)[:, None]
-
-        # segments first (their circles), then the pieces of the segments near a cell
-        S, RS = self._segs
-        w = X[:, None, :] - S[None, :, :]
-        dseg = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-        ub = dseg.min(axis=1)  # segment centres are curve points: upper bounds
-        per_seg = []
-        for i, row in enumerate(near(dseg, RS, ub).T):
-            cs = np.flatnonzero(row)
-            w = X[cs, None, :] - C[None, i * PIECES : (i + 1) * PIECES, :]
-            d = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-            ub[cs] = np.minimum(ub[cs], d.min(axis=1))
-            per_seg.append((cs, d))
-        cell_of, piece_of = [], []
-        for i, (cs, d) in enumerate(per_seg):
-            c, k = np.nonzero(near(d, R[i * PIECES : (i + 1) * PIECES], ub[cs]))
-            cell_of.append(cs[c])
-            piece_of.append(k + i * PIECES)
-        cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
-        order = np.argsort(cell_ids, kind="stable")
-        bounds = np.searchsorted(cell_ids[order], np.arange(n * n + 1)).tolist()
-        info = self._piece_info
-        listed = [info[k] for k in piece_ids[order].tolist()]
-        cells = [listed[i:j] for i, j in itertools.pairwise(bounds)]
-        return float(origin[0]), float(origin[1]), 1.0 / width, n, cells
+    def _build_grid(self) -> PieceGrid:
+        p = self._p
+        segs = (p.seg_centres, p.seg_radii)
+        return PieceGrid(p.centres, p.radii, segs, PIECES, self._piece_info)
 
     def _piece(
         self,
@@ -365,10 +275,15 @@ class ClosestIndex:
         if low > 0.0:  # convex: the centre, then Newton unless the parabola bound is past
             um = a + 0.5 * h
             f, g, gp = fg(flat, um, q)
-            best = _better(best, (f, seg, um))
-            if _parabola_bound(f, g, low * PIECES * PIECES, 0.5 * h) > _prune_level(best[0], f):
+            if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
+                best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
+            bound = parabola_bound(f, g, low * PIECES * PIECES, 0.5 * h)
+            if bound > prune_level(best[0], f):
                 return best
-            return _better(best, self._convex(q, seg, a, b, (um, f, g, gp)))
+            new = self._convex(q, seg, a, b, (um, f, g, gp))
+            if new[0] <= best[0]:
+                best = new if new[0] < best[0] else _better(best, new)
+            return best
         if max(beta) < 0.0:  # concave: an end
             best = _better(best, (fg(flat, a, q)[0], seg, a))
             return _better(best, (fg(flat, b, q)[0], seg, b))
@@ -416,264 +331,53 @@ class ClosestIndex:
             else:
                 break
             nxt = u - g / gp
-            newton = lo < nxt < hi
-            if nxt <= a or nxt >= b:
-                end = a if nxt <= a else b
-                if end in (lo, hi):  # the end is still a bracket end: test it
-                    fe, ge, _ = fg(flat, end, q)
-                    if (ge >= 0.0) if end == a else (ge <= 0.0):
-                        return fe, seg, end
-                    lo, hi = (end, hi) if end == a else (lo, end)
-                nxt = 0.5 * (lo + hi)
-            elif not newton:
+            newton = lo < nxt < hi  # then inside [a, b] too
+            if not newton:
+                if nxt <= a or nxt >= b:
+                    end = a if nxt <= a else b
+                    if end in (lo, hi):  # the end is still a bracket end: test it
+                        fe, ge, _ = fg(flat, end, q)
+                        if (ge >= 0.0) if end == a else (ge <= 0.0):
+                            return fe, seg, end
+                        lo, hi = (end, hi) if end == a else (lo, end)
                 nxt = 0.5 * (lo + hi)  # bisect when Newton leaves the bracket
             if nxt == u:
                 break
             step = nxt - u
             u = nxt
             f, g, gp = fg(flat, u, q)
-            if _converged(step, prev, u):
+            # :func:`_converged_rows` inline (u is in [0, 1], so its tolerance is constant)
+            size = abs(step)
+            if size <= NEWTON_TOL or (prev != 0.0 and size**3 <= NEWTON_TOL * prev * prev):
                 break
             prev = step if newton else 0.0
         # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
-        # close is compared directly.
-        for end in (a, b):
-            if abs(u - end) <= SNAP * (b - a):
-                fe = fg(flat, end, q)[0]
-                if fe <= f:
-                    return fe, seg, end
+        # close is compared directly (one end at most: SNAP < 1/2).
+        near = SNAP * (b - a)
+        end = a if u - a <= near else b if b - u <= near else -1.0
+        if end >= 0.0:
+            fe = fg(flat, end, q)[0]
+            if fe <= f:
+                return fe, seg, end
         return f, seg, u
 
     # -- batch -----------------------------------------------------------------------------
     def batch(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
-        """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``."""
-        m = Q.shape[0]
-        seg_out = np.zeros(m, dtype=np.intp)
-        u_out, d_out = np.zeros(m), np.zeros(m)
-        for start in range(0, m, BLOCK):
-            s, u, d = self._block(Q[start : start + BLOCK])
-            seg_out[start : start + BLOCK], u_out[start : start + BLOCK] = s, u
-            d_out[start : start + BLOCK] = d
-        return seg_out, u_out, d_out
+        """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``
+        (:mod:`tweenlib.curves._closest_batch`, with the grid once the curve has been
+        asked ``GRID_AFTER_BATCH`` batch queries)."""
+        if self._grid is None and self._complex:
+            self._asked_batch += Q.shape[0]
+            if self._asked_batch >= GRID_AFTER_BATCH:
+                self._grid = self._build_grid()
+        return closest_batch(self._p, Q, self._grid, self.solve_piece)
 
-    def _block(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
-        poly, C, R = self._poly, self._centres, self._r
-        S, RS = self._segs
-        # 1. Segments: their centres are curve points, so the nearest bounds the answer.
-        origin = S.mean(axis=0)  # centred: the squared-distance expansion cancels less
-        Qc, Sc = Q - origin, S - origin
-        d2 = (Qc * Qc).sum(axis=1)[:, None] + (Sc * Sc).sum(axis=1)[None, :] - 2.0 * (Qc @ Sc.T)
-        d = np.sqrt(np.maximum(d2, 0.0))
-        # the expansion rounds by up to ~sqrt(eps)·size near d = 0: prune with slack
-        slack = 1e-6 * (float(np.abs(Sc).max()) + float(RS.max()) + 1e-300)
-        qi, si = np.nonzero(d - RS[None, :] <= (d.min(axis=1) + slack)[:, None])
-        # 2. Their pieces, by exact differences.
-        qi = np.repeat(qi, PIECES)
-        pk = (si[:, None] * PIECES + np.arange(PIECES)[None, :]).ravel()
-        q = Q[qi]
-        e = q - C[pk]
-        dist = np.sqrt(np.einsum("pd,pd->p", e, e))
-        new_query = np.r_[True, qi[1:] != qi[:-1]]  # qi ascends: one run a query
-        ub = np.minimum.reduceat(dist, np.flatnonzero(new_query))[np.cumsum(new_query) - 1]
-        keep = np.flatnonzero(dist - R[pk] <= ub * (1.0 + 1e-12))
-        qi, pk, q, e, ub = qi[keep], pk[keep], q[keep], e[keep], ub[keep]
-        start, chord, inv, fat = (x[pk] for x in self._caps)  # then by the capsules
-        w = e - start
-        t = np.clip(np.einsum("pd,pd->p", w, chord) * inv, 0.0, 1.0)
-        w -= t[:, None] * chord
-        keep = np.flatnonzero(np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12))
-        qi, pk, q, e = qi[keep], pk[keep], q[keep], e[keep]
-        seg_all, a_all = self._pieces
-        seg, a = seg_all[pk], a_all[pk]
-        h = np.full(seg.size, 1.0 / PIECES)
-        beta = self._alpha[pk] - np.einsum("pjd,pd->pj", self._pi[pk], e)
-        coef_all = poly.coefs[0]
-        speeds = self._speed  # |dP/dw| bound of each piece, w over the whole piece
-        best = np.full(Q.shape[0], np.inf)  # per query, the least f found so far
-        found: list[tuple[Any, ...]] = []  # (query, segment, u, f) of solved rows
-        for depth in range(VECTOR_HALVINGS + 1):  # the scalar path's halving, on arrays
-            convex, concave = (beta > 0.0).all(axis=1), (beta < 0.0).all(axis=1)
-            coef = coef_all[seg]  # (rows, k1, dim)
-            ends = np.flatnonzero(concave)
-            if ends.size:
-                fa = _fg_rows(coef[ends], a[ends], q[ends])[0]
-                fb = _fg_rows(coef[ends], a[ends] + h[ends], q[ends])[0]
-                # (a tie goes as in _better: to b only where it is the segment's end u = 1)
-                take_a = (fa < fb) | ((fa == fb) & (a[ends] + h[ends] != 1.0))
-                uu = np.where(take_a, a[ends], a[ends] + h[ends])
-                found.append((qi[ends], seg[ends], uu, np.where(take_a, fa, fb)))
-            rows = np.flatnonzero(convex)
-            if rows.size:  # the centre, then Newton where the parabola bound allows
-                um = a[rows] + 0.5 * h[rows]
-                fm, gm, gpm = _fg_rows(coef[rows], um, q[rows])
-                found.append((qi[rows], seg[rows], um, fm))
-                np.minimum.at(best, qi[rows], fm)
-                curv = beta[rows].min(axis=1) * (PIECES * PIECES)
-                bound = _parabola_bound(fm, gm, curv, 0.5 * h[rows])
-                go = np.flatnonzero(~(bound > _prune_level(best[qi[rows]], fm)))
-                rows = rows[go]
-                uu, ff = _convex_rows(
-                    coef[rows],
-                    a[rows],
-                    a[rows] + h[rows],
-                    q[rows],
-                    (um[go], fm[go], gm[go], gpm[go]),
-                )
-                found.append((qi[rows], seg[rows], uu, ff))
-            more = np.flatnonzero(~(convex | concave))
-            if not more.size:
-                break
-            mid = a[more] + 0.5 * h[more]  # keep the centre as a candidate, then halve
-            fm = _fg_rows(coef[more], mid, q[more])[0]
-            found.append((qi[more], seg[more], mid, fm))
-            if depth == 0:  # and the ends, as the scalar path does
-                for end in (a[more], a[more] + h[more]):
-                    found.append((qi[more], seg[more], end, _fg_rows(coef[more], end, q[more])[0]))
-            for r in found[-5:]:
-                np.minimum.at(best, r[0], r[3])
-            left, right = _halves_rows(beta[more])
-            qi, seg, pk = _twice(qi, more), _twice(seg, more), _twice(pk, more)
-            q = _twice(q, more)
-            a = np.concatenate([a[more], mid])
-            h = np.concatenate([h[more], h[more]]) * 0.5
-            beta = np.concatenate([left, right])
-            # a half whose points are all farther than its query's best point is skipped:
-            # |P − P(centre)| <= speed · h / 2 about the half's centre (the scalar prune)
-            fc = _fg_rows(coef_all[seg], a + 0.5 * h, q)[0]
-            gap = np.sqrt(fc) - (0.5 * PIECES) * speeds[pk] * h
-            near = (gap <= 0.0) | (gap * gap <= best[qi])
-            qi, seg, q, pk, a, h, beta = (x[near] for x in (qi, seg, q, pk, a, h, beta))
-            if not qi.size:
-                break
-        else:  # still neither convex nor concave: the scalar halving takes them
-            for k in range(qi.size):
-                speed = float(speeds[pk[k]]) * float(h[k]) * PIECES  # |dP/dw| bound
-                solved = self._piece(
-                    tuple(q[k].tolist()),
-                    int(seg[k]),
-                    float(a[k]),
-                    float(h[k]),
-                    beta[k].tolist(),
-                    speed,
-                    0,
-                    (math.inf, 0, 0.0),
-                )
-                found.append(
-                    (
-                        qi[k : k + 1],
-                        np.array([solved[1]]),
-                        np.array([solved[2]]),
-                        np.array([solved[0]]),
-                    )
-                )
-        cols: list[Any] = [np.concatenate([r[i] for r in found]) for i in range(4)]
-        qi, seg, u, f = cols
-        # per query, the pair of least f (ties as _better: an end, then the earliest)
-        order = np.lexsort((u, seg, (u != 0.0) & (u != 1.0), f, qi))
-        first = np.ones(order.size, dtype=bool)
-        first[1:] = qi[order][1:] != qi[order][:-1]
-        pick = order[first]
-        seg, u = seg[pick], u[pick]
-        diff = self._poly.batch(0, seg, u) - Q
-        return seg, u, np.hypot.reduce(diff, axis=1) if Q.shape[1] > 1 else np.abs(diff[:, 0])
-
-
-def _capsules(
-    ctrl: FloatArray, radius: FloatArray
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """``(start, chord, 1/|chord|², fat)`` of each piece from its control points about
-    its centre ``(K, k, dim)``: the piece lies in their hull, so within ``fat`` (the
-    farthest control point's distance from the chord) of the chord from its first to its
-    last control point, and ``dist(q, chord) − fat`` bounds its distance from below."""
-    start = ctrl[:, 0]
-    chord = ctrl[:, -1] - start
-    length2 = (chord * chord).sum(axis=1)
-    inv = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > 0.0)
-    w = ctrl - start[:, None]
-    t = np.clip((w * chord[:, None]).sum(axis=2) * inv[:, None], 0.0, 1.0)
-    off = w - t[:, :, None] * chord[:, None]
-    fat = np.sqrt((off * off).sum(axis=2)).max(axis=1) * (1.0 + 1e-9) + 1e-12 * radius
-    return start, chord, inv, fat
-
-
-def _point_list(points: FloatArray) -> list[Any]:
-    """Rows of ``points`` as complex numbers in 2-D, else as tuples (scalar distances)."""
-    if points.shape[1] == 2:
-        out: list[Any] = np.ascontiguousarray(points).view(np.complex128)[:, 0].tolist()
-        return out
-    return [tuple(p) for p in points.tolist()]
-
-
-def _twice(x: Any, rows: Any) -> Any:
-    """``x[rows]`` twice over (the two halves of each row)."""
-    return np.concatenate([x[rows], x[rows]])
-
-
-def _halves_rows(beta: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """:func:`_halves` on rows of Bernstein coefficients ``(m, k)``."""
-    left, right = [beta[:, 0]], [beta[:, -1]]
-    row = beta
-    while row.shape[1] > 1:
-        row = 0.5 * (row[:, :-1] + row[:, 1:])
-        left.append(row[:, 0])
-        right.append(row[:, -1])
-    return np.stack(left, axis=1), np.stack(right[::-1], axis=1)
-
-
-def _shift_to_unit(taylor: FloatArray) -> FloatArray:
-    """Power coefficients in ``w`` of a polynomial given in ``v = 2w − 1`` (rows (K, k, dim))."""
-    k = taylor.shape[1]
-    M = np.zeros((k, k))  # (2w − 1)^j = Σ_i C(j, i) 2^i (−1)^(j−i) w^i
-    for j in range(k):
-        for i in range(j + 1):
-            M[i, j] = math.comb(j, i) * 2.0**i * (-1.0) ** (j - i)
-    out: FloatArray = np.einsum("ij,kjd->kid", M, taylor)
-    return out
-
-
-def _product(x: FloatArray, y: FloatArray) -> FloatArray:
-    """``Σ_d x_d(w) y_d(w)`` as power coefficients ``(K, n + m − 1, 1)``."""
-    out = np.zeros((x.shape[0], x.shape[1] + y.shape[1] - 1, 1))
-    for i in range(x.shape[1]):
-        for j in range(y.shape[1]):
-            out[:, i + j, 0] += (x[:, i] * y[:, j]).sum(axis=1)
-    return out
-
-
-def _pad(c: FloatArray, k: int) -> FloatArray:
-    """Power coefficients padded with zero rows to ``k`` (the same polynomial)."""
-    out = np.zeros((c.shape[0], k, c.shape[2]))
-    out[:, : c.shape[1]] = c
-    return out
-
-
-def _converged(step: float, prev: float, u: float) -> bool:
-    """Newton has converged: the step, or the next one it predicts (quadratic
-    convergence: ``|step|³ / prev²`` from the last two Newton steps; ``prev = 0`` when
-    the last was not one), is below rounding at ``u``."""
-    tol = 4e-16 * max(1.0, abs(u))
-    return abs(step) <= tol or (prev != 0.0 and abs(step) ** 3 <= tol * prev * prev)
-
-
-def _converged_rows(step: FloatArray, prev: FloatArray, u: FloatArray) -> Any:
-    """:func:`_converged` on arrays."""
-    tol = 4e-16 * np.maximum(1.0, np.abs(u))
-    return (np.abs(step) <= tol) | ((prev != 0.0) & (np.abs(step) ** 3 <= tol * prev * prev))
-
-
-def _parabola_bound(f: Any, g: Any, curv: Any, half: Any) -> Any:
-    """A lower bound of ``f`` over ``[m − half, m + half]`` from ``f``, ``g = f'/2`` at the
-    middle ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the
-    remainder bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
-    x = -g / curv
-    x = min(max(x, -half), half) if isinstance(x, float) else np.clip(x, -half, half)
-    return f + x * (2.0 * g + curv * x)
-
-
-def _prune_level(best: Any, f: Any) -> Any:
-    """A piece whose lower bound passes this is skipped: the best ``f`` found, with slack
-    for the rounding of the bound (relative to the best and to the centre's ``f``)."""
-    return best * (1.0 + 1e-9) + 1e-12 * f
+    def solve_piece(
+        self, q: tuple[float, ...], seg: int, a: float, h: float, beta: list[float], speed: float
+    ) -> tuple[float, int, float]:
+        """``(f, segment, u)`` minimising ``f`` over ``[a, a + h]`` of segment ``seg`` alone,
+        by the scalar path's halving (what the batch path leaves it)."""
+        return self._piece(q, seg, a, h, beta, speed, 0, (math.inf, 0, 0.0))
 
 
 def _halves(beta: list[float]) -> tuple[list[float], list[float]]:
@@ -697,73 +401,3 @@ def _better(
     key_new = (new[2] not in (0.0, 1.0), new[1], new[2])
     key_best = (best[2] not in (0.0, 1.0), best[1], best[2])
     return new if key_new < key_best else best
-
-
-def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray, ...]:
-    """:func:`fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u`` ``(m,)``, ``q`` ``(m, dim)``."""
-    deg = coef.shape[1] - 1
-    f = np.zeros(u.shape)
-    g = np.zeros(u.shape)
-    gp = np.zeros(u.shape)
-    for d in range(coef.shape[2]):
-        p = coef[:, deg, d].copy()
-        v = np.zeros(u.shape)
-        acc = np.zeros(u.shape)
-        for k in range(deg - 1, -1, -1):
-            acc = acc * u + v
-            v = v * u + p
-            p = p * u + coef[:, k, d]
-        e = p - q[:, d]
-        f += e * e
-        g += e * v
-        gp += v * v + 2.0 * e * acc
-    return f, g, gp
-
-
-def _convex_rows(
-    coef: FloatArray,
-    a: FloatArray,
-    b: FloatArray,
-    q: FloatArray,
-    start: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-) -> tuple[FloatArray, FloatArray]:
-    """:meth:`ClosestIndex._convex` on rows from ``start`` = ``(u, f, g, g')`` at their
-    middles: the end on the side ``g`` points to is tested (the minimum is there when
-    ``g`` does not change sign on that half), then Newton on the shrinking set of rows
-    that have not converged."""
-    u, f, g, gp = (np.array(x, dtype=float) for x in start)
-    left = g > 0.0
-    end = np.where(left, a, b)
-    fe, ge, _ = _fg_rows(coef, end, q)
-    at_end = (g != 0.0) & np.where(left, ge >= 0.0, ge <= 0.0)
-    u[at_end], f[at_end] = end[at_end], fe[at_end]
-    pos = np.flatnonzero(~at_end & (g != 0.0))
-    lo, hi = np.where(left, a, u)[pos], np.where(left, u, b)[pos]
-    x, g, gp = u[pos], g[pos], gp[pos]
-    ca, qa = coef[pos], q[pos]
-    prev = np.zeros(pos.size)
-    for _ in range(MAX_ITER):
-        if not pos.size:
-            break
-        hi = np.where(g > 0.0, x, hi)
-        lo = np.where(g < 0.0, x, lo)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            nxt = x - g / gp
-        newton = (lo < nxt) & (nxt < hi)
-        nxt = np.where(newton, nxt, 0.5 * (lo + hi))
-        live = np.flatnonzero((g != 0.0) & (nxt != x))
-        step = (nxt - x)[live]
-        pos, x, lo, hi, ca, qa = pos[live], nxt[live], lo[live], hi[live], ca[live], qa[live]
-        fx, g, gp = _fg_rows(ca, x, qa)
-        u[pos], f[pos] = x, fx
-        going = np.flatnonzero(~_converged_rows(step, prev[live], x))
-        prev = np.where(newton[live], step, 0.0)[going]
-        pos, x, lo, hi, ca, qa = pos[going], x[going], lo[going], hi[going], ca[going], qa[going]
-        g, gp = g[going], gp[going]
-    for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
-        close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
-        if close.size:
-            fe = _fg_rows(coef[close], end[close], q[close])[0]
-            take = fe <= f[close]
-            u[close[take]], f[close[take]] = end[close[take]], fe[take]
-    return u, f
