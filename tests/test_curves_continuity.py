@@ -75,6 +75,8 @@ def test_a_long_handle_decides_the_tangent() -> None:
 # here to small integers whose spline is exactly G2 at join 0 (equal normal accelerations),
 # which P's is not.
 @example(1e-6, 1e9, 405)
+# and here two control points round to one point, and the knot between them is a cusp (G0)
+@example(1e-6, 1e9, 6431)
 def test_orders_do_not_depend_on_scale_or_position(scale: float, offset: float, seed: int) -> None:
     """Scaling a spline and moving it far out changes none of its C^k and G^k orders.
 
@@ -94,9 +96,13 @@ def test_orders_do_not_depend_on_scale_or_position(scale: float, offset: float, 
     assert moved.geometric_continuity() == ref.geometric_continuity()
     if np.spacing(abs(offset)) <= 1e-12 * scale:  # the points carry P's shape to 1e-12
         assert ref.geometric_continuity() == CatmullRom(P).geometric_continuity()
-    b_ref, b_moved = BSpline(P), BSpline(P * scale + offset)
-    assert b_moved.continuity() == b_ref.continuity() == [2, 2]
-    assert b_moved.geometric_continuity() == [2, 2]
+    b_moved = BSpline(M)
+    assert b_moved.continuity() == BSpline(P).continuity() == [2, 2]  # C2 at every knot
+    # G2 where the speed is not zero; rounding may make two control points equal and the
+    # knot between them a cusp (zero speed, the tangent reversing): the rounded shape's
+    assert b_moved.geometric_continuity() == BSpline((M - offset) / scale).geometric_continuity()
+    if np.spacing(abs(offset)) <= 1e-12 * scale:
+        assert b_moved.geometric_continuity() == [2, 2]
 
 
 def test_split_curves_are_c2_and_g2_at_their_join() -> None:
