@@ -1173,9 +1173,9 @@ class _Holder:
 
 def _make_pair(cfg: dict[str, Any]) -> tuple[list[Any], list[Any]]:
     """The same follower twice, ``(follower, log, target)``: lean, and always general
-    (``frames="general"``: the engine's general path, the path's public calls)."""
+    (``frame_policy="general"``: the engine's general path, the path's public calls)."""
     out = []
-    for frames in ("auto", "general"):
+    for policy in ("auto", "general"):
         log = Log()
         kw: dict[str, Any] = dict(log.kw()) if cfg["callbacks"] else {}
         if cfg["by_speed"]:
@@ -1195,7 +1195,7 @@ def _make_pair(cfg: dict[str, Any]) -> tuple[list[Any], list[Any]]:
             start=cfg["start"] * path.length,
             lateral_offset=cfg["lateral"],
             rotate=cfg["rotate"],
-            frames=frames,
+            frame_policy=policy,
             **kw,
         )
         out.append([f, log, target])
@@ -1289,8 +1289,8 @@ def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
     assert len(general) == 3 and f.done and f.position == LEAN_PATHS["open"].evaluate(4.0)
 
 
-def test_frames_general_keeps_every_frame_on_the_general_path(monkeypatch: pytest.MonkeyPatch):
-    """``frames="general"``: every frame through the engine's general _sync, and the path
+def test_frame_policy_general_keeps_frames_on_the_general_path(monkeypatch: pytest.MonkeyPatch):
+    """``frame_policy="general"``: every frame through the engine's general _sync, and the path
     called through its public methods (no scalar evaluator); a bad policy is refused."""
     from tweenlib.tween.animation import Animation
 
@@ -1305,7 +1305,7 @@ def test_frames_general_keeps_every_frame_on_the_general_path(monkeypatch: pytes
     from tweenlib.curves import LinearBezier
 
     path = LinearBezier((0.0, 0.0), (4.0, 0.0))
-    f = PathFollower(path, speed=1.0, frames="general")
+    f = PathFollower(path, speed=1.0, frame_policy="general")
     lean = PathFollower(path, speed=1.0)
     calls = []
     public = LinearBezier.t_at_distance
@@ -1323,8 +1323,8 @@ def test_frames_general_keeps_every_frame_on_the_general_path(monkeypatch: pytes
         lean.update(0.125)
     assert len(general) == 6 and len(calls) == 5  # (its scalar pieces, taken at the start)
     assert f.position == lean.position == (0.625, 0.0)
-    with pytest.raises(ValueError, match="frames must be one of"):
-        PathFollower(path, speed=1.0, frames="lean")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="frame_policy must be one of"):
+        PathFollower(path, speed=1.0, frame_policy="lean")  # type: ignore[arg-type]
 
 
 def test_scalar_evaluator_equals_the_public_calls():

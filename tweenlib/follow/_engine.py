@@ -104,7 +104,7 @@ class FollowerEngine(Animation):
     _quick: bool  # ... and no events to look for
     _look_on: bool  # an angle or a lateral offset to compute each frame
     _lean: bool  # True while a frame may take the lean path (see _sync)
-    _general: bool  # frames="general": never the lean path, the path's public calls
+    _general: bool  # frame_policy="general": never the lean path, the path's public calls
     _phi: float
     _distance: float
     _spline_t: float

@@ -36,10 +36,10 @@ from tweenlib.follow.phase import (
 )
 from tweenlib.typing import EaseLike, FloatArray
 
-__all__ = ["FRAMES", "PathFollower", "follow_path"]
+__all__ = ["FRAME_POLICIES", "PathFollower", "follow_path"]
 
-#: The per-frame path policies of ``PathFollower(frames=...)``.
-FRAMES = ("auto", "general")
+#: The per-frame path policies of ``PathFollower(frame_policy=...)``.
+FRAME_POLICIES = ("auto", "general")
 
 
 class PathFollower(FollowerEngine):
@@ -87,7 +87,7 @@ class PathFollower(FollowerEngine):
     - ``snap``: write whole pixels (each coordinate ``⌊x + ½⌋``, rounding half up as a
       pygame ``Rect`` attribute is written) for crisp pixel-art sprites; ``position``
       stays exact.
-    - ``frames``: ``"auto"`` (a running follower's plain frames take the lean per-frame
+    - ``frame_policy``: ``"auto"`` (a running follower's plain frames take the lean per-frame
       path, through a tweenlib curve's unchecked scalar pieces: :attr:`frame_path`) or
       ``"general"`` (every frame through the engine's general path, and the path called
       through its public methods only). Both give the same values, events and writes to the
@@ -131,7 +131,7 @@ class PathFollower(FollowerEngine):
         angle_offset: float = 0.0,
         lateral_offset: float = 0.0,
         snap: bool = False,
-        frames: Literal["auto", "general"] = "auto",
+        frame_policy: Literal["auto", "general"] = "auto",
         markers: dict[str, Marker] | None = None,
         on_complete: Callable[[], Any] | None = None,
         on_loop: Callable[[], Any] | None = None,
@@ -160,7 +160,7 @@ class PathFollower(FollowerEngine):
             on_loop=check_callback("on_loop", on_loop),
             on_marker=check_callback("on_marker", on_marker),
         )
-        self._general = choice("frames", frames, FRAMES) == "general"
+        self._general = choice("frame_policy", frame_policy, FRAME_POLICIES) == "general"
         # the path's unchecked scalar pieces, or None (the public calls)
         self._eval = None if self._general else scalar_evaluator(path)
         self._plain = self._eval is not None and self._ease is None  # _plain_frame applies
@@ -266,7 +266,7 @@ class PathFollower(FollowerEngine):
         playing forwards and not done; ``"general"`` before the first frame, after a control
         (``pause``, ``reverse``, a seek, a speed or time-scale change: until the next frame,
         which goes the general way), once done or killed, and always with
-        ``frames="general"``. Other frames (the end, a gone target) take the general path.
+        ``frame_policy="general"``. Other frames (the end, a gone target) take the general path.
 
         >>> from tweenlib.curves import LinearBezier
         >>> f = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0)
@@ -278,7 +278,7 @@ class PathFollower(FollowerEngine):
         >>> f.pause()
         >>> f.frame_path
         'general'
-        >>> g = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0, frames="general")
+        >>> g = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0, frame_policy="general")
         >>> leftover = g.update(0.5)
         >>> g.frame_path
         'general'
