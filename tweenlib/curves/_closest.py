@@ -80,6 +80,10 @@ GRID_AFTER_BATCH = 16_384
 
 #: A piece for the scalar prune: (centre, radius, index), the centre complex in 2-D.
 PieceInfo = tuple[Any, float, int]
+#: The width of a piece in its segment's parameter.
+_WIDTH = 1.0 / PIECES
+#: ``g'`` per unit of the piece's ``w`` to per unit of the segment's ``u``.
+_CURV = float(PIECES * PIECES)
 #: A generated evaluator: (flat coefficients, u, q) -> (f, g, g').
 FgFn = Any
 
@@ -184,43 +188,47 @@ class ClosestIndex:
 
         Pure Python: the pieces listed for ``q``'s grid cell (2-D) or those of the segments
         near it, nearest lower bound first, until the bounds pass the best point found."""
-        near = self._cell(q) if self._complex else None
+        plane = self._complex
+        near = self._cell(q) if plane else None
         if near is None:
             near = self._near_segments(q)
         # (the loop below stops at the first lower bound past the best point: no filter)
-        if self._complex:  # 2-D: centres as x + iy, distances by one abs
-            z = complex(q[0], q[1])
+        if plane:  # 2-D: centres as x + iy, distances by one abs
+            x, y = q[0], q[1]
+            z = complex(x, y)
             cands = sorted([(abs(z - c) - r, k) for c, r, k in near])
         else:
             cands = sorted([(math.dist(q, c) - r, k) for c, r, k in near])
         best = (math.inf, 0, 0.0)  # (f, segment, u)
-        h = 1.0 / PIECES
-        chords = self._chords
+        level = math.inf  # best[0] with the prune's slack
+        chords, rows, piece = self._chords, self._rows, self._piece
         for low, k in cands:
-            if low > 0.0 and low * low > best[0] * (1.0 + 1e-12):
+            if low > 0.0 and low * low > level:
                 break
-            if chords is not None:  # the capsule about the chord, a tighter lower bound
-                start, chord, inv, fat = chords[k]
+            seg, a, c, alpha, pi, speed = rows[k]
+            if plane:  # the capsule about the chord, a tighter lower bound
+                start, chord, inv, fat = chords[k]  # type: ignore[index]
                 w = z - start
                 t = (w.real * chord.real + w.imag * chord.imag) * inv
                 t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t  # (min/max calls cost more)
                 gap = abs(w - t * chord) - fat
-                if gap > 0.0 and gap * gap > best[0] * (1.0 + 1e-12):
+                if gap > 0.0 and gap * gap > level:
                     continue
-            seg, a, c, alpha, pi, speed = self._rows[k]
-            if chords is not None:  # 2-D
-                e0, e1 = q[0] - c[0], q[1] - c[1]
+                e0, e1 = x - c[0], y - c[1]
                 px, py = pi
-                beta = [al - e0 * x - e1 * y for al, x, y in zip(alpha, px, py, strict=True)]
+                beta = [al - e0 * u - e1 * v for al, u, v in zip(alpha, px, py)]  # noqa: B905
             else:
-                e = [x - y for x, y in zip(q, c, strict=True)]
+                e = [u - v for u, v in zip(q, c, strict=True)]
                 beta = [
-                    al - sum(x * y for x, y in zip(e, p, strict=True))
+                    al - sum(u * v for u, v in zip(e, p, strict=True))
                     for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
                 ]
-            best = self._piece(q, seg, a, h, beta, speed, 0, best)
-        _, seg, u = best
-        return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # no underflow of f
+            best = piece(q, seg, a, _WIDTH, beta, speed, 0, best)
+            level = best[0] * (1.0 + 1e-12)
+        f, seg, u = best
+        if f > 1e-280 and u != 1.0:  # the distance from f, which does not underflow here
+            return seg, u, math.sqrt(f)
+        return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # (an end point: exact)
 
     def _near_segments(self, q: tuple[float, ...]) -> list[PieceInfo]:
         """The pieces of every segment whose circle comes within the nearest segment
@@ -252,8 +260,7 @@ class ClosestIndex:
 
     def _build_grid(self) -> PieceGrid:
         p = self._p
-        segs = (p.seg_centres, p.seg_radii)
-        return PieceGrid(p.centres, p.radii, segs, PIECES, self._piece_info)
+        return PieceGrid(p.centres, p.radii, p.centres + p.caps[0], self._piece_info)
 
     def _piece(
         self,
@@ -275,14 +282,15 @@ class ClosestIndex:
         if low > 0.0:  # convex: the centre, then Newton unless the parabola bound is past
             um = a + 0.5 * h
             f, g, gp = fg(flat, um, q)
-            if f <= best[0]:  # (_better inline where it is not a tie: the hot path)
-                best = (f, seg, um) if f < best[0] else _better(best, (f, seg, um))
-            bound = parabola_bound(f, g, low * PIECES * PIECES, 0.5 * h)
-            if bound > prune_level(best[0], f):
+            least = best[0]
+            if f <= least:  # (_better inline where it is not a tie: the hot path)
+                best = (f, seg, um) if f < least else _better(best, (f, seg, um))
+                least = f
+            if parabola_bound(f, g, low * _CURV, 0.5 * h) > prune_level(least, f):
                 return best
-            new = self._convex(q, seg, a, b, (um, f, g, gp))
-            if new[0] <= best[0]:
-                best = new if new[0] < best[0] else _better(best, new)
+            f, u = _convex(fg, flat, q, a, b, um, f, g, gp)
+            if f <= least:
+                best = (f, seg, u) if f < least else _better(best, (f, seg, u))
             return best
         if max(beta) < 0.0:  # concave: an end
             best = _better(best, (fg(flat, a, q)[0], seg, a))
@@ -306,61 +314,6 @@ class ClosestIndex:
                 best = self._piece(q, seg, start, 0.5 * h, half, 0.5 * speed, depth + 1, best)
         return best
 
-    def _convex(
-        self,
-        q: tuple[float, ...],
-        seg: int,
-        a: float,
-        b: float,
-        start: tuple[float, float, float, float],
-    ) -> tuple[float, int, float]:
-        """``(f, seg, u)`` minimising ``f`` on ``[a, b]`` where ``g' > 0``: Newton from the
-        middle on the bracket [a, b]; an end is evaluated only when a step would leave
-        through it (``g`` increases, so ``g(a) >= 0`` or ``g(b) <= 0`` puts the minimum
-        there), and a step that leaves the bracket ``g(lo) < 0 < g(hi)`` bisects;
-        ``start`` is ``(u, f, g, g')`` at the middle."""
-        fg, flat = self._fg, self._flat[seg]
-        lo, hi = a, b
-        u, f, g, gp = start
-        prev = 0.0  # the last step if it was Newton's, else 0
-        for _ in range(MAX_ITER):
-            if g > 0.0:
-                hi = u
-            elif g < 0.0:
-                lo = u
-            else:
-                break
-            nxt = u - g / gp
-            newton = lo < nxt < hi  # then inside [a, b] too
-            if not newton:
-                if nxt <= a or nxt >= b:
-                    end = a if nxt <= a else b
-                    if end in (lo, hi):  # the end is still a bracket end: test it
-                        fe, ge, _ = fg(flat, end, q)
-                        if (ge >= 0.0) if end == a else (ge <= 0.0):
-                            return fe, seg, end
-                        lo, hi = (end, hi) if end == a else (lo, end)
-                nxt = 0.5 * (lo + hi)  # bisect when Newton leaves the bracket
-            if nxt == u:
-                break
-            step = nxt - u
-            u = nxt
-            f, g, gp = fg(flat, u, q)
-            # :func:`_converged_rows` inline (u is in [0, 1], so its tolerance is constant)
-            size = abs(step)
-            if size <= NEWTON_TOL or (prev != 0.0 and size**3 <= NEWTON_TOL * prev * prev):
-                break
-            prev = step if newton else 0.0
-        # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
-        # close is compared directly (one end at most: SNAP < 1/2).
-        near = SNAP * (b - a)
-        end = a if u - a <= near else b if b - u <= near else -1.0
-        if end >= 0.0:
-            fe = fg(flat, end, q)[0]
-            if fe <= f:
-                return fe, seg, end
-        return f, seg, u
-
     # -- batch -----------------------------------------------------------------------------
     def batch(self, Q: FloatArray) -> tuple[Any, FloatArray, FloatArray]:
         """``(segments, u, distances)`` for query rows ``Q`` ``(m, dim)``
@@ -378,6 +331,64 @@ class ClosestIndex:
         """``(f, segment, u)`` minimising ``f`` over ``[a, a + h]`` of segment ``seg`` alone,
         by the scalar path's halving (what the batch path leaves it)."""
         return self._piece(q, seg, a, h, beta, speed, 0, (math.inf, 0, 0.0))
+
+
+def _convex(
+    fg: FgFn,
+    flat: tuple[float, ...],
+    q: tuple[float, ...],
+    a: float,
+    b: float,
+    u: float,
+    f: float,
+    g: float,
+    gp: float,
+) -> tuple[float, float]:
+    """``(f, u)`` minimising ``f`` on ``[a, b]`` where ``g' > 0``: Newton from the
+    middle on the bracket [a, b]; an end is evaluated only when a step would leave
+    through it (``g`` increases, so ``g(a) >= 0`` or ``g(b) <= 0`` puts the minimum
+    there), and a step that leaves the bracket ``g(lo) < 0 < g(hi)`` bisects;
+    ``(u, f, g, g')`` are at the middle; ``fg`` evaluates them on ``flat`` (one segment's
+    coefficients)."""
+    lo, hi = a, b
+    prev = 0.0  # the last step if it was Newton's, else 0
+    for _ in range(MAX_ITER):
+        if g > 0.0:
+            hi = u
+        elif g < 0.0:
+            lo = u
+        else:
+            break
+        nxt = u - g / gp
+        newton = lo < nxt < hi  # then inside [a, b] too
+        if not newton:
+            if nxt <= a or nxt >= b:
+                end = a if nxt <= a else b
+                if end in (lo, hi):  # the end is still a bracket end: test it
+                    fe, ge, _ = fg(flat, end, q)
+                    if (ge >= 0.0) if end == a else (ge <= 0.0):
+                        return fe, end
+                    lo, hi = (end, hi) if end == a else (lo, end)
+            nxt = 0.5 * (lo + hi)  # bisect when Newton leaves the bracket
+        if nxt == u:
+            break
+        step = nxt - u
+        u = nxt
+        f, g, gp = fg(flat, u, q)
+        # :func:`_converged_rows` inline (u is in [0, 1], so its tolerance is constant)
+        size = abs(step)
+        if size <= NEWTON_TOL or (prev != 0.0 and size * size * size <= NEWTON_TOL * prev * prev):
+            break
+        prev = step if newton else 0.0
+    # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
+    # close is compared directly (one end at most: SNAP < 1/2).
+    near = SNAP * (b - a)
+    end = a if u - a <= near else b if b - u <= near else -1.0
+    if end >= 0.0:
+        fe = fg(flat, end, q)[0]
+        if fe <= f:
+            return fe, end
+    return f, u
 
 
 def _halves(beta: list[float]) -> tuple[list[float], list[float]]:

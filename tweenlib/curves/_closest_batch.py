@@ -280,7 +280,7 @@ def _convex_rows(
     q: FloatArray,
     start: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
 ) -> tuple[FloatArray, FloatArray]:
-    """The scalar path's Newton (``ClosestIndex._convex``) on rows from ``start`` =
+    """The scalar path's Newton (``_closest._convex``) on rows from ``start`` =
     ``(u, f, g, g')`` at their middles: the end on the side ``g`` points to is tested (the
     minimum is there when ``g`` does not change sign on that half), then Newton on the
     shrinking set of rows that have not converged."""
@@ -327,7 +327,7 @@ def _convex_rows(
             qa.take(going, axis=0),
         )
         g, gp = g[going], gp[going]
-    for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
+    for end in (a, b):  # as in the scalar path's _convex: a stop at an end
         close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
         if close.size:
             fe = _fg_rows(coef.take(close, axis=0), end[close], q.take(close, axis=0))[0]

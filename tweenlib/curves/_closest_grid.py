@@ -2,11 +2,15 @@
 
 Used by :class:`tweenlib.curves._closest.ClosestIndex`, whose docstring states the bounds.
 Cells cover the curve's box widened by half its size each way; each lists the pieces that
-can hold the nearest point of any query in it. For the cell's centre ``x`` and half-diagonal
-``s``, a query in the cell has ``lb_k(q) >= lb_k(x) − s`` (``lb_k`` the distance to piece
-``k``'s centre less its radius) and an upper bound ``<= ub(x) + s`` (``ub`` the distance to
-the nearest piece centre, a curve point): only pieces with ``lb_k(x) − s <= ub(x) + s`` can
-pass the per-query prune. The lists are kept twice: as Python lists of the scalar path's
+can hold the nearest point of any query in it (a distance-field pruning): with the cell as
+a box, ``U`` = the least over curve points ``p`` (the pieces' centres and ends) of the
+farthest distance from the cell to ``p`` bounds every query's distance to the curve from
+above, and a piece whose circle (centre, radius) is farther than ``U`` from the whole cell
+cannot hold it. The pass over every cell and piece is made on a coarse grid of at most
+``GRID`` cells a side; each coarse cell is then cut into ``REFINE × REFINE`` cells that
+test only its pieces, with ``U`` from those pieces' points. Half-sides and the comparison
+carry slack for the rounding of the cell centres and of the cell a query is sent to.
+The lists are kept twice: as Python lists of the scalar path's
 piece records, and as flat arrays (``starts``, ``pieces``: cell ``c`` lists
 ``pieces[starts[c]:starts[c + 1]]``) from which the batch path gathers its pairs.
 """
@@ -25,8 +29,13 @@ from tweenlib.typing import FloatArray
 __all__ = ["GRID", "GRID_WORK", "PieceGrid"]
 
 #: Cells a side at most, and the build work (cells × pieces).
-GRID = 96
+GRID = 48
 GRID_WORK = 4_000_000
+#: Cell × piece pairs tested at once in the build (bounds its temporaries).
+CHUNK = 1 << 17
+#: Each coarse cell is cut into REFINE × REFINE cells that test only its pieces.
+REFINE = 4
+EPS = float(np.finfo(float).eps)
 
 IntArray = npt.NDArray[np.intp]
 
@@ -40,13 +49,12 @@ class PieceGrid:
         self,
         centres: FloatArray,
         radii: FloatArray,
-        segments: tuple[FloatArray, FloatArray],
-        per_segment: int,
+        ends: FloatArray,
         records: list[Any],
     ) -> None:
-        """From the pieces' centres and radii, the segments' ``(centres, radii)`` (each
-        segment holds ``per_segment`` consecutive pieces) and the scalar path's record of
-        each piece."""
+        """From the pieces' centres and radii, their first points ``ends`` (centres and
+        ends: curve points, upper bounds) and the scalar path's record of each piece."""
+        samples = np.concatenate([centres, ends])
         C, R = centres, radii
         lo, hi = (C - R[:, None]).min(axis=0), (C + R[:, None]).max(axis=0)
         size = float((hi - lo).max()) or 1.0
@@ -56,35 +64,34 @@ class PieceGrid:
         ticks = origin[None, :] + width * (np.arange(n)[:, None] + 0.5)
         X = np.stack(np.meshgrid(ticks[:, 0], ticks[:, 1], indexing="ij"), axis=-1)
         X = X.reshape(-1, 2)
-        half_diag = width * math.sqrt(0.5) * (1.0 + 1e-9)
-        slack = 1e-9 * width
-
-        def near(d: FloatArray, r: FloatArray, ub: FloatArray) -> Any:
-            """Pieces or segments that can pass the prune for a query in the cell."""
-            return d - r - half_diag <= (ub * (1.0 + 1e-9) + slack + half_diag)[:, None]
-
-        # segments first (their circles), then the pieces of the segments near a cell
-        S, RS = segments
-        k = per_segment
-        w = X[:, None, :] - S[None, :, :]
-        dseg = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-        ub = dseg.min(axis=1)  # segment centres are curve points: upper bounds
-        per_seg = []
-        for i, row in enumerate(near(dseg, RS, ub).T):
-            cs = np.flatnonzero(row)
-            w = X[cs, None, :] - C[None, i * k : (i + 1) * k, :]
-            d = np.sqrt(np.einsum("ckd,ckd->ck", w, w))
-            ub[cs] = np.minimum(ub[cs], d.min(axis=1))
-            per_seg.append((cs, d))
+        # half the cell's side, widened for the rounding of the centres and of the cell
+        # a query is sent to (relative to the coordinates' size)
+        scale = float(np.abs(origin).max()) + 2.0 * size
+        half = 0.5 * width * (1.0 + 1e-9) + 8.0 * EPS * scale
+        slack = 1e-9 * width + 8.0 * EPS * scale
         cell_of, piece_of = [], []
-        for i, (cs, d) in enumerate(per_seg):
-            c, j = np.nonzero(near(d, R[i * k : (i + 1) * k], ub[cs]))
-            cell_of.append(cs[c])
-            piece_of.append(j + i * k)
+        step = max(1, CHUNK // max(C.shape[0], samples.shape[0]))
+        for first in range(0, X.shape[0], step):
+            Xc = X[first : first + step]
+            # the farthest point of the cell from each sample: an upper bound of the
+            # distance to the curve for every query in the cell
+            ux = np.abs(Xc[:, None, 0] - samples[None, :, 0]) + half
+            uy = np.abs(Xc[:, None, 1] - samples[None, :, 1]) + half
+            ub = np.sqrt(ux * ux + uy * uy).min(axis=1)
+            # the nearest point of the cell to each piece's circle: a lower bound
+            lx = np.maximum(np.abs(Xc[:, None, 0] - C[None, :, 0]) - half, 0.0)
+            ly = np.maximum(np.abs(Xc[:, None, 1] - C[None, :, 1]) - half, 0.0)
+            lb = np.sqrt(lx * lx + ly * ly) - R[None, :]
+            c, k = np.nonzero(lb <= (ub * (1.0 + 1e-9) + slack)[:, None])
+            cell_of.append(c + first)
+            piece_of.append(k)
         cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
-        order = np.argsort(cell_ids, kind="stable")
-        starts = np.searchsorted(cell_ids[order], np.arange(n * n + 1))
-        self.pieces: IntArray = np.ascontiguousarray(piece_ids[order], dtype=np.intp)
+        # (np.nonzero gives cells ascending, each cell's pieces ascending)
+        n, width, cell_ids, piece_ids = _refine(
+            (n, width, origin, cell_ids, piece_ids), (C, R, ends), (EPS * scale, REFINE)
+        )
+        starts = np.searchsorted(cell_ids, np.arange(n * n + 1))
+        self.pieces: IntArray = np.ascontiguousarray(piece_ids, dtype=np.intp)
         self.starts: IntArray = starts.astype(np.intp)
         listed = [records[j] for j in self.pieces.tolist()]
         self.cells = [listed[i:j] for i, j in itertools.pairwise(starts.tolist())]
@@ -116,3 +123,43 @@ class PieceGrid:
         shift = first - (np.cumsum(count) - count)
         pos = np.arange(rows.size) + np.repeat(shift, count)
         return rows, self.pieces[pos]
+
+
+def _refine(
+    grid: tuple[int, float, FloatArray, IntArray, IntArray],
+    pieces: tuple[FloatArray, FloatArray, FloatArray],
+    rounding: tuple[float, int],
+) -> tuple[int, float, IntArray, IntArray]:
+    """Each cell of ``grid`` = ``(n, width, origin, cell_ids, piece_ids)`` cut into
+    ``r × r`` cells (``rounding`` = ``(eps × the coordinates' size, r)``), each testing
+    only its parent's pieces (``(centres, radii, ends)``): the same bounds as the coarse
+    pass, the upper one from the parent's pieces' centres and ends. Returns the fine grid's
+    ``(n, width, cell_ids, piece_ids)``, cells ascending, each cell's pieces ascending."""
+    n, width, origin, cell_ids, piece_ids = grid
+    C, R, E = pieces
+    eps, r = rounding
+    fine, fw = n * r, width / r
+    half = 0.5 * fw * (1.0 + 1e-9) + 8.0 * eps
+    slack = 1e-9 * fw + 8.0 * eps
+    ci, cj = np.divmod(cell_ids, n)
+    di, dj = np.divmod(np.arange(r * r), r)
+    fi = (ci[:, None] * r + di[None, :]).ravel()
+    fj = (cj[:, None] * r + dj[None, :]).ravel()
+    pk = np.repeat(piece_ids, r * r)
+    # (a fine cell's pairs come from one coarse cell, its pieces ascending: stable)
+    order = np.argsort(fi * fine + fj, kind="stable")
+    fi, fj, pk = fi[order], fj[order], pk[order]
+    fid = fi * fine + fj
+    x = origin[0] + fw * (fi + 0.5)
+    y = origin[1] + fw * (fj + 0.5)
+    ub = np.full(fid.size, np.inf)
+    for S in (C, E):  # the farthest point of the cell from each sample point
+        ux, uy = np.abs(x - S[pk, 0]) + half, np.abs(y - S[pk, 1]) + half
+        np.minimum(ub, np.sqrt(ux * ux + uy * uy), out=ub)
+    first = np.flatnonzero(np.r_[True, fid[1:] != fid[:-1]])
+    ub_cell = np.minimum.reduceat(ub, first)
+    ub = np.repeat(ub_cell, np.diff(np.r_[first, fid.size]))
+    lx = np.maximum(np.abs(x - C[pk, 0]) - half, 0.0)
+    ly = np.maximum(np.abs(y - C[pk, 1]) - half, 0.0)
+    keep = np.sqrt(lx * lx + ly * ly) - R[pk] <= ub * (1.0 + 1e-9) + slack
+    return fine, fw, fid[keep], pk[keep]
