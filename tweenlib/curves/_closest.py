@@ -93,7 +93,11 @@ def fg_fn(deg: int, dim: int) -> FgFn:
     """``(f, g, g')`` at ``u`` for one segment's flat power coefficients (the order
     :func:`~tweenlib.curves._poly.horner_fn` reads) and a point ``q``, pure Python.
 
-    Horner with derivatives, unrolled: P, P' and P''/2 in one pass per coordinate.
+    Horner with derivatives, unrolled: P, P' and P''/2 in one pass per coordinate (the
+    steps of :func:`~tweenlib.curves._closest_batch._fg_rows`, whose values it gives).
+
+    >>> fg_fn(3, 1)((1.0, -2.0, 0.5, 3.0), 0.5, (0.0,))  # P = 1 − 2u + u²/2 + 3u³
+    (0.25, 0.375, 5.5625)
 
     >>> fg_fn(1, 1)((0.0, 2.0), 0.25, (1.0,))   # P = 2u, q = 1: f = 0.25, g = −1, g' = 4
     (0.25, -1.0, 4.0)
@@ -103,13 +107,20 @@ def fg_fn(deg: int, dim: int) -> FgFn:
     f_terms, g_terms, gp_terms = [], [], []
     for d in range(dim):
         p, v, a = f"p{d}", f"v{d}", f"a{d}"
-        lines.append(f"    {p} = c[{d * k1 + deg}]")
-        lines.append(f"    {v} = 0.0")
-        lines.append(f"    {a} = 0.0")
-        for k in range(deg - 1, -1, -1):
-            lines.append(f"    {a} = {a} * u + {v}")
+        top = d * k1 + deg
+        if deg == 0:
+            lines += [f"    {p} = c[{top}]", f"    {v} = 0.0", f"    {a} = 0.0"]
+        else:  # the first step by hand: its derivative terms are 0 (as in _fg_rows)
+            lines.append(f"    {v} = c[{top}]")
+            lines.append(f"    {p} = {v} * u + c[{top - 1}]")
+        a_zero = True  # (then the next step's a = 0 * u + v is v)
+        for k in range(deg - 2, -1, -1):
+            lines.append(f"    {a} = {v}" if a_zero else f"    {a} = {a} * u + {v}")
+            a_zero = False
             lines.append(f"    {v} = {v} * u + {p}")
             lines.append(f"    {p} = {p} * u + c[{d * k1 + k}]")
+        if a_zero and deg > 0:
+            lines.append(f"    {a} = 0.0")
         lines.append(f"    e{d} = {p} - q[{d}]")
         f_terms.append(f"e{d} * e{d}")
         g_terms.append(f"e{d} * {v}")
@@ -260,7 +271,7 @@ class ClosestIndex:
 
     def _build_grid(self) -> PieceGrid:
         p = self._p
-        return PieceGrid(p.centres, p.radii, p.centres + p.caps[0], self._piece_info)
+        return PieceGrid(p.centres, p.radii, p.caps, self._piece_info)
 
     def _piece(
         self,

@@ -49,11 +49,13 @@ class PieceGrid:
         self,
         centres: FloatArray,
         radii: FloatArray,
-        ends: FloatArray,
+        caps: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
         records: list[Any],
     ) -> None:
-        """From the pieces' centres and radii, their first points ``ends`` (centres and
-        ends: curve points, upper bounds) and the scalar path's record of each piece."""
+        """From the pieces' centres and radii, their capsules ``caps`` (``(start, chord,
+        1/|chord|², fat)``, :class:`~._closest_pieces.Pieces`; centres and first points are
+        the curve points of the upper bounds) and the scalar path's record of each piece."""
+        ends = centres + caps[0]
         samples = np.concatenate([centres, ends])
         C, R = centres, radii
         lo, hi = (C - R[:, None]).min(axis=0), (C + R[:, None]).max(axis=0)
@@ -88,7 +90,7 @@ class PieceGrid:
         cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
         # (np.nonzero gives cells ascending, each cell's pieces ascending)
         n, width, cell_ids, piece_ids = _refine(
-            (n, width, origin, cell_ids, piece_ids), (C, R, ends), (EPS * scale, REFINE)
+            (n, width, origin, cell_ids, piece_ids), (C, R, ends), caps, (EPS * scale, REFINE)
         )
         starts = np.searchsorted(cell_ids, np.arange(n * n + 1))
         self.pieces: IntArray = np.ascontiguousarray(piece_ids, dtype=np.intp)
@@ -128,12 +130,15 @@ class PieceGrid:
 def _refine(
     grid: tuple[int, float, FloatArray, IntArray, IntArray],
     pieces: tuple[FloatArray, FloatArray, FloatArray],
+    caps: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
     rounding: tuple[float, int],
 ) -> tuple[int, float, IntArray, IntArray]:
     """Each cell of ``grid`` = ``(n, width, origin, cell_ids, piece_ids)`` cut into
     ``r × r`` cells (``rounding`` = ``(eps × the coordinates' size, r)``), each testing
     only its parent's pieces (``(centres, radii, ends)``): the same bounds as the coarse
-    pass, the upper one from the parent's pieces' centres and ends. Returns the fine grid's
+    pass, the upper one from the parent's pieces' centres and ends, and a second lower one
+    from the pieces' capsules ``caps`` (the distance from the cell's centre to the chord,
+    less the capsule's ``fat`` and the half-diagonal). Returns the fine grid's
     ``(n, width, cell_ids, piece_ids)``, cells ascending, each cell's pieces ascending."""
     n, width, origin, cell_ids, piece_ids = grid
     C, R, E = pieces
@@ -161,5 +166,13 @@ def _refine(
     ub = np.repeat(ub_cell, np.diff(np.r_[first, fid.size]))
     lx = np.maximum(np.abs(x - C[pk, 0]) - half, 0.0)
     ly = np.maximum(np.abs(y - C[pk, 1]) - half, 0.0)
-    keep = np.sqrt(lx * lx + ly * ly) - R[pk] <= ub * (1.0 + 1e-9) + slack
+    low = np.sqrt(lx * lx + ly * ly) - R[pk]
+    # and the capsule: within ``fat`` of the chord, a query within the half-diagonal of x
+    start, chord, inv, fat = (v[pk] for v in caps)
+    wx, wy = x - (C[pk, 0] + start[:, 0]), y - (C[pk, 1] + start[:, 1])
+    t = np.clip((wx * chord[:, 0] + wy * chord[:, 1]) * inv, 0.0, 1.0)
+    wx -= t * chord[:, 0]
+    wy -= t * chord[:, 1]
+    np.maximum(low, np.sqrt(wx * wx + wy * wy) - fat - half * math.sqrt(2.0), out=low)
+    keep = low <= ub * (1.0 + 1e-9) + slack
     return fine, fw, fid[keep], pk[keep]

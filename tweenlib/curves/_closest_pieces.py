@@ -109,7 +109,10 @@ def parabola_bound(f: Any, g: Any, curv: Any, half: Any) -> Any:
     middle ``m`` and a lower bound ``curv`` of ``g' = f''/2`` there (Taylor with the
     remainder bounded: ``f(m + x) >= f + 2 g x + curv x²``); scalars or arrays."""
     x = -g / curv
-    x = min(max(x, -half), half) if isinstance(x, float) else np.clip(x, -half, half)
+    if isinstance(x, float):  # (comparisons: min/max calls cost more on the scalar path)
+        x = -half if x < -half else half if x > half else x
+    else:
+        x = np.clip(x, -half, half)
     return f + x * (2.0 * g + curv * x)
 
 
