@@ -33,8 +33,8 @@ down to ``MAX_DEPTH`` halvings, where the ends and the centre stand for it.
 
 The scalar path is pure Python with one generated evaluator of ``(f, g, g')``. In 2-D its
 candidate pieces come from a grid over the curve's box (built with numpy once the curve
-has answered ``GRID_AFTER`` scalar queries): each cell lists the pieces that can pass the
-prune for a query anywhere in it. Outside the grid, before it, and in other dimensions
+has answered ``GRID_AFTER`` scalar queries): each cell lists the pieces that can hold the
+nearest point of a query anywhere in it. Outside the grid, before it, and in other dimensions
 they come from the segments' circles (centre ``P(1/2)``, radius to the farthest control
 point). Each piece also has a capsule: the hull of its control points lies within
 ``fat`` of the chord from the first to the last, so ``dist(q, chord) − fat`` is a second,
@@ -71,8 +71,9 @@ from tweenlib.typing import FloatArray
 
 __all__ = ["ClosestIndex", "fg_fn"]
 
-#: Scalar queries answered without the grid before it is built (it costs about a
-#: thousand queries' time on a 50-point spline: a curve asked a few times never builds it).
+#: Scalar queries answered without the grid before it is built (it costs about four
+#: thousand grid-less queries' time on a 50-point spline, ~80 ms, and halves a query's
+#: cost after: a curve asked a few times never builds it).
 GRID_AFTER = 64
 #: Batch queries answered without the grid before it is built (it costs about the time of
 #: a batch of ten thousand; with it a batch costs half).
@@ -217,14 +218,15 @@ class ClosestIndex:
             if low > 0.0 and low * low > level:
                 break
             seg, a, c, alpha, pi, speed = rows[k]
-            if plane:  # the capsule about the chord, a tighter lower bound
-                start, chord, inv, fat = chords[k]  # type: ignore[index]
-                w = z - start
-                t = (w.real * chord.real + w.imag * chord.imag) * inv
-                t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t  # (min/max calls cost more)
-                gap = abs(w - t * chord) - fat
-                if gap > 0.0 and gap * gap > level:
-                    continue
+            if plane:
+                if level < math.inf:  # the capsule about the chord, a tighter lower bound
+                    start, chord, inv, fat = chords[k]  # type: ignore[index]
+                    w = z - start
+                    t = (w.real * chord.real + w.imag * chord.imag) * inv
+                    t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t  # (min/max calls cost more)
+                    gap = abs(w - t * chord) - fat
+                    if gap > 0.0 and gap * gap > level:
+                        continue
                 e0, e1 = x - c[0], y - c[1]
                 px, py = pi
                 beta = [al - e0 * u - e1 * v for al, u, v in zip(alpha, px, py)]  # noqa: B905

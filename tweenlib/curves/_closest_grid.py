@@ -7,12 +7,12 @@ a box, ``U`` = the least over curve points ``p`` (the pieces' centres and ends) 
 farthest distance from the cell to ``p`` bounds every query's distance to the curve from
 above, and a piece whose circle (centre, radius) is farther than ``U`` from the whole cell
 cannot hold it. The pass over every cell and piece is made on a coarse grid of at most
-``GRID`` cells a side; each coarse cell is then cut into ``REFINE × REFINE`` cells that
-test only its pieces, with ``U`` from those pieces' points. Half-sides and the comparison
-carry slack for the rounding of the cell centres and of the cell a query is sent to.
-The lists are kept twice: as Python lists of the scalar path's
-piece records, and as flat arrays (``starts``, ``pieces``: cell ``c`` lists
-``pieces[starts[c]:starts[c + 1]]``) from which the batch path gathers its pairs.
+``GRID`` cells a side; each cell is then cut into ``REFINE × REFINE`` cells that test only
+its pieces (``LEVELS`` times over), with ``U`` from those pieces' points and a second lower
+bound from their capsules. Half-sides and the comparison carry slack for the rounding of
+the cell centres and of the cell a query is sent to. The lists are kept twice: as Python
+lists of the scalar path's piece records, and as flat arrays (``starts``, ``pieces``: cell
+``c`` lists ``pieces[starts[c]:starts[c + 1]]``) from which the batch path gathers its pairs.
 """
 
 from __future__ import annotations
@@ -33,8 +33,11 @@ GRID = 48
 GRID_WORK = 4_000_000
 #: Cell × piece pairs tested at once in the build (bounds its temporaries).
 CHUNK = 1 << 17
-#: Each coarse cell is cut into REFINE × REFINE cells that test only its pieces.
-REFINE = 4
+#: Each coarse cell is cut into REFINE × REFINE cells that test only its pieces, LEVELS
+#: times over (measured: 48 cells a side, then twice by 2, builds in a third of the time
+#: of once by 4, with the same lists).
+REFINE = 2
+LEVELS = 2
 EPS = float(np.finfo(float).eps)
 
 IntArray = npt.NDArray[np.intp]
@@ -89,9 +92,10 @@ class PieceGrid:
             piece_of.append(k)
         cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
         # (np.nonzero gives cells ascending, each cell's pieces ascending)
-        n, width, cell_ids, piece_ids = _refine(
-            (n, width, origin, cell_ids, piece_ids), (C, R, ends), caps, (EPS * scale, REFINE)
-        )
+        for _ in range(LEVELS):
+            n, width, cell_ids, piece_ids = _refine(
+                (n, width, origin, cell_ids, piece_ids), (C, R, ends), caps, (EPS * scale, REFINE)
+            )
         starts = np.searchsorted(cell_ids, np.arange(n * n + 1))
         self.pieces: IntArray = np.ascontiguousarray(piece_ids, dtype=np.intp)
         self.starts: IntArray = starts.astype(np.intp)
@@ -139,40 +143,68 @@ def _refine(
     pass, the upper one from the parent's pieces' centres and ends, and a second lower one
     from the pieces' capsules ``caps`` (the distance from the cell's centre to the chord,
     less the capsule's ``fat`` and the half-diagonal). Returns the fine grid's
-    ``(n, width, cell_ids, piece_ids)``, cells ascending, each cell's pieces ascending."""
+    ``(n, width, cell_ids, piece_ids)``, cells ascending, each cell's pieces ascending.
+    The pairs are taken ``CHUNK / r²`` at a time, whole parent cells (a fine cell's pieces
+    are all its parent's), which bounds the temporaries."""
     n, width, origin, cell_ids, piece_ids = grid
-    C, R, E = pieces
     eps, r = rounding
     fine, fw = n * r, width / r
-    half = 0.5 * fw * (1.0 + 1e-9) + 8.0 * eps
-    slack = 1e-9 * fw + 8.0 * eps
+    bounds = (fine, fw, origin, 0.5 * fw * (1.0 + 1e-9) + 8.0 * eps, 1e-9 * fw + 8.0 * eps)
+    cuts = np.searchsorted(cell_ids, cell_ids[:: max(1, CHUNK // (r * r))])
+    cuts = np.unique(np.r_[cuts, cell_ids.size])
+    C, R, E = pieces
+    start, chord, inv, fat = caps
+    table = np.column_stack([C, E, R, C + start, chord, inv, fat])
+    out = [
+        _refine_pairs(bounds, table, n, r, cell_ids[i:j], piece_ids[i:j])
+        for i, j in itertools.pairwise(cuts.tolist())
+    ]
+    fid = np.concatenate([o[0] for o in out])
+    pk = np.concatenate([o[1] for o in out])
+    order = np.argsort(fid, kind="stable")  # (each fine cell's pairs are in one chunk)
+    return fine, fw, fid[order], pk[order]
+
+
+def _refine_pairs(
+    bounds: tuple[int, float, FloatArray, float, float],
+    table: FloatArray,
+    n: int,
+    r: int,
+    cell_ids: IntArray,
+    piece_ids: IntArray,
+) -> tuple[IntArray, IntArray]:
+    """The fine ``(cell, piece)`` pairs kept from the parent pairs given (whole parent
+    cells): :func:`_refine`'s tests, ``bounds`` = ``(fine n, fine width, origin, half
+    side, slack)``, ``table`` a row a piece: centre, end, radius, capsule start, chord,
+    1/|chord|², fat (one gather a pair)."""
+    fine, fw, origin, half, slack = bounds
     ci, cj = np.divmod(cell_ids, n)
     di, dj = np.divmod(np.arange(r * r), r)
     fi = (ci[:, None] * r + di[None, :]).ravel()
     fj = (cj[:, None] * r + dj[None, :]).ravel()
     pk = np.repeat(piece_ids, r * r)
-    # (a fine cell's pairs come from one coarse cell, its pieces ascending: stable)
+    # (a fine cell's pairs come from one parent, its pieces ascending: stable)
     order = np.argsort(fi * fine + fj, kind="stable")
     fi, fj, pk = fi[order], fj[order], pk[order]
     fid = fi * fine + fj
     x = origin[0] + fw * (fi + 0.5)
     y = origin[1] + fw * (fj + 0.5)
+    cx, cy, ex, ey, rad, sx, sy, chx, chy, inv, fat = table.take(pk, axis=0).T
     ub = np.full(fid.size, np.inf)
-    for S in (C, E):  # the farthest point of the cell from each sample point
-        ux, uy = np.abs(x - S[pk, 0]) + half, np.abs(y - S[pk, 1]) + half
+    for px, py in ((cx, cy), (ex, ey)):  # the farthest point of the cell from each sample
+        ux, uy = np.abs(x - px) + half, np.abs(y - py) + half
         np.minimum(ub, np.sqrt(ux * ux + uy * uy), out=ub)
     first = np.flatnonzero(np.r_[True, fid[1:] != fid[:-1]])
     ub_cell = np.minimum.reduceat(ub, first)
     ub = np.repeat(ub_cell, np.diff(np.r_[first, fid.size]))
-    lx = np.maximum(np.abs(x - C[pk, 0]) - half, 0.0)
-    ly = np.maximum(np.abs(y - C[pk, 1]) - half, 0.0)
-    low = np.sqrt(lx * lx + ly * ly) - R[pk]
+    lx = np.maximum(np.abs(x - cx) - half, 0.0)
+    ly = np.maximum(np.abs(y - cy) - half, 0.0)
+    low = np.sqrt(lx * lx + ly * ly) - rad
     # and the capsule: within ``fat`` of the chord, a query within the half-diagonal of x
-    start, chord, inv, fat = (v[pk] for v in caps)
-    wx, wy = x - (C[pk, 0] + start[:, 0]), y - (C[pk, 1] + start[:, 1])
-    t = np.clip((wx * chord[:, 0] + wy * chord[:, 1]) * inv, 0.0, 1.0)
-    wx -= t * chord[:, 0]
-    wy -= t * chord[:, 1]
+    wx, wy = x - sx, y - sy
+    t = np.clip((wx * chx + wy * chy) * inv, 0.0, 1.0)
+    wx -= t * chx
+    wy -= t * chy
     np.maximum(low, np.sqrt(wx * wx + wy * wy) - fat - half * math.sqrt(2.0), out=low)
     keep = low <= ub * (1.0 + 1e-9) + slack
-    return fine, fw, fid[keep], pk[keep]
+    return fid[keep], pk[keep]
