@@ -175,6 +175,40 @@ def test_many_scalar_queries_agree_with_the_exhaustive_search() -> None:
     assert np.linalg.norm(s(ts_grid) - s(ts), axis=1).max() <= 1e-9 * s.length
 
 
+@settings(max_examples=12, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.sampled_from([(0.0, 1.0), (1e6, 1e3), (-1e4, 1e-3), (3.0, 1e-6), (0.0, 1e-150)]),
+)
+def test_grid_cells_list_every_piece_that_can_be_nearest(seed: int, place: Any) -> None:
+    """Once a curve has answered enough scalar queries to build its grid of candidate
+    pieces (cells pruned by the farthest distance to a curve point), both paths still agree
+    with all real roots of (P − q)·P' per segment, near, on and far from the curve, at
+    offsets and sizes where the cells' rounding matters."""
+    from tweenlib.curves import CatmullRom
+    from tweenlib.curves.geometry import closest_segments
+
+    offset, size = place
+    rng = np.random.default_rng(seed)
+    P = offset + size * np.cumsum(rng.normal(size=(12, 2)), axis=0)
+    s = CatmullRom(P)
+    coef = s.coefficients
+    ends = np.vstack([coef[1:, 0], s.knots[-1:]])  # each segment's end: the next start
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    span = hi - lo
+    for q in rng.uniform(lo - span, hi + span, size=(70, 2)):  # builds the grid
+        s.closest(tuple(q))
+    on = s(rng.uniform(0.0, 11.0, size=10))
+    Q = np.vstack([rng.uniform(lo - span, hi + span, size=(30, 2)), on, on + 1e-3 * span])
+    ts, ds = s.closest(Q)
+    tol = 1e-9 * s.length + 1e-15 * abs(offset)
+    for q, db in zip(Q, ds, strict=True):
+        t, d = s.closest(tuple(q))
+        full = closest_segments(coef, ends, q)
+        assert abs(d - full[2]) <= tol
+        assert abs(db - d) <= 1e-12 * s.length + 4.0 * math.ulp(d)
+
+
 def test_bbox_survives_extreme_coefficient_ranges() -> None:
     """Tiny and zero coordinates mixed with unit ones do not break the cubic formula."""
     c = Bezier([(4.626837623663364e-168, 0.0), (0, 0), (0, 0), (0, 0), (1, 0)])
