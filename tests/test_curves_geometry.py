@@ -202,11 +202,12 @@ def test_grid_cells_list_every_piece_that_can_be_nearest(seed: int, place: Any) 
     Q = np.vstack([rng.uniform(lo - span, hi + span, size=(30, 2)), on, on + 1e-3 * span])
     ts, ds = s.closest(Q)
     tol = 1e-9 * s.length + 1e-15 * abs(offset)
-    for q, db in zip(Q, ds, strict=True):
+    for q, tb, db in zip(Q, ts, ds, strict=True):
         t, d = s.closest(tuple(q))
         full = closest_segments(coef, ends, q)
         assert abs(d - full[2]) <= tol
         assert abs(db - d) <= 1e-12 * s.length + 4.0 * math.ulp(d)
+        assert math.dist(s(float(tb)), s(t)) <= tol  # the same point
 
 
 def test_bbox_survives_extreme_coefficient_ranges() -> None:
