@@ -229,6 +229,7 @@ class ClosestIndex:
                         continue
                 e0, e1 = x - c[0], y - c[1]
                 px, py = pi
+                # (rows of one length by construction: strict= costs on the hot path)
                 beta = [al - e0 * u - e1 * v for al, u, v in zip(alpha, px, py)]  # noqa: B905
             else:
                 e = [u - v for u, v in zip(q, c, strict=True)]
@@ -239,7 +240,7 @@ class ClosestIndex:
             best = piece(q, seg, a, _WIDTH, beta, speed, 0, best)
             level = best[0] * (1.0 + 1e-12)
         f, seg, u = best
-        if f > 1e-280 and u != 1.0:  # the distance from f, which does not underflow here
+        if 1e-280 < f < 1e280 and u != 1.0:  # from f where it neither underflows nor overflows
             return seg, u, math.sqrt(f)
         return seg, u, math.dist(self._p.poly.scalar(0, seg, u), q)  # (an end point: exact)
 
