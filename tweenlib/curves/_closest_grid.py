@@ -8,10 +8,11 @@ farthest distance from the cell to ``p`` bounds every query's distance to the cu
 above, and a piece whose circle (centre, radius) is farther than ``U`` from the whole cell
 cannot hold it. The pass over every cell and piece is made on a coarse grid of at most
 ``GRID`` cells a side; each cell is then cut into ``REFINE × REFINE`` cells that test only
-its pieces (``LEVELS`` times over), with ``U`` from those pieces' points and a second lower
-bound from their capsules. Half-sides and the comparison carry slack for the rounding of
-the cell centres and of the cell a query is sent to. The lists are kept twice: as Python
-lists of the scalar path's piece records, and as flat arrays (``starts``, ``pieces``: cell
+its pieces (``LEVELS`` times over, while a level tests at most ``REFINE_WORK`` pairs), with
+``U`` from those pieces' points and a second lower bound from their capsules. Half-sides
+and the comparison carry slack for the rounding of the cell centres and of the cell a
+query is sent to. The lists are kept twice: as Python lists of the scalar path's piece
+records, and as flat arrays (``starts``, ``pieces``: cell
 ``c`` lists ``pieces[starts[c]:starts[c + 1]]``) from which the batch path gathers its pairs.
 """
 
@@ -38,6 +39,8 @@ CHUNK = 1 << 17
 #: of once by 4, with the same lists).
 REFINE = 2
 LEVELS = 2
+#: Fine (cell, piece) pairs a refinement tests at most (else the grid stays coarser).
+REFINE_WORK = 600_000
 EPS = float(np.finfo(float).eps)
 
 IntArray = npt.NDArray[np.intp]
@@ -93,6 +96,8 @@ class PieceGrid:
         cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
         # (np.nonzero gives cells ascending, each cell's pieces ascending)
         for _ in range(LEVELS):
+            if cell_ids.size * REFINE * REFINE > REFINE_WORK:  # bounded: about 0.1 s
+                break
             n, width, cell_ids, piece_ids = _refine(
                 (n, width, origin, cell_ids, piece_ids), (C, R, ends), caps, (EPS * scale, REFINE)
             )
