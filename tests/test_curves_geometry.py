@@ -210,6 +210,19 @@ def test_grid_cells_list_every_piece_that_can_be_nearest(seed: int, place: Any) 
         assert math.dist(s(float(tb)), s(t)) <= tol  # the same point
 
 
+def test_closest_batch_on_a_curve_whose_squares_underflow() -> None:
+    """A curve ~1e-160 long (its squared sizes subnormal, its capsules' widths rounded
+    away) still gives every query of a batch a piece, as the scalar path does."""
+    c = CubicBezier((0.0, 0.0), (0.0, 1e-161), (0.0, 2e-161), (0.0, 3.5e-161))
+    Q = np.array([(0.0, 0.0), (0.0, 3.5e-161), (1e-161, 1e-161), (0.0, 1.0)])
+    with np.errstate(all="ignore"):
+        ts = c.closest(Q)
+    assert ts[1] == 1.0  # (from (0, 1) every point is at 1.0 to rounding: a tie)
+    scale = 1e-100  # subnormal squares: the search rounds absolutely (as above)
+    for q, tb in zip(Q, ts, strict=True):
+        assert math.dist(c(float(tb)), c(c.closest(tuple(q)))) <= 1e-9 * scale
+
+
 def test_bbox_survives_extreme_coefficient_ranges() -> None:
     """Tiny and zero coordinates mixed with unit ones do not break the cubic formula."""
     c = Bezier([(4.626837623663364e-168, 0.0), (0, 0), (0, 0), (0, 0), (1, 0)])

@@ -101,7 +101,11 @@ def _block(
     w = e - start
     t = np.clip(np.einsum("pd,pd->p", w, chord) * inv, 0.0, 1.0)
     w -= t[:, None] * chord
-    keep = np.flatnonzero(np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12))
+    # (and always the piece whose centre gave the upper bound, as the scalar path always
+    # visits its first: on a curve ~1e-160 long the squares underflow and `fat` with them)
+    keep = np.flatnonzero(
+        (np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12)) | (dist[keep] == ub)
+    )
     qi, pk, q, e = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0)
     seg_all, a_all = pieces.seg, pieces.start
     seg, a = seg_all[pk], a_all[pk]
