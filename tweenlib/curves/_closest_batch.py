@@ -101,7 +101,11 @@ def _block(
     w = e - start
     t = np.clip(np.einsum("pd,pd->p", w, chord) * inv, 0.0, 1.0)
     w -= t[:, None] * chord
-    keep = np.flatnonzero(np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12))
+    # (and always the piece whose centre gave the upper bound, as the scalar path always
+    # visits its first: on a curve ~1e-160 long the squares underflow and `fat` with them)
+    keep = np.flatnonzero(
+        (np.sqrt(np.einsum("pd,pd->p", w, w)) - fat <= ub * (1.0 + 1e-12)) | (dist[keep] == ub)
+    )
     qi, pk, q, e = qi[keep], pk[keep], q.take(keep, axis=0), e.take(keep, axis=0)
     seg_all, a_all = pieces.seg, pieces.start
     seg, a = seg_all[pk], a_all[pk]
@@ -280,7 +284,7 @@ def _convex_rows(
     q: FloatArray,
     start: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
 ) -> tuple[FloatArray, FloatArray]:
-    """The scalar path's Newton (``ClosestIndex._convex``) on rows from ``start`` =
+    """The scalar path's Newton (``_closest._convex``) on rows from ``start`` =
     ``(u, f, g, g')`` at their middles: the end on the side ``g`` points to is tested (the
     minimum is there when ``g`` does not change sign on that half), then Newton on the
     shrinking set of rows that have not converged."""
@@ -327,7 +331,7 @@ def _convex_rows(
             qa.take(going, axis=0),
         )
         g, gp = g[going], gp[going]
-    for end in (a, b):  # as in ClosestIndex._convex: a stop at an end
+    for end in (a, b):  # as in the scalar path's _convex: a stop at an end
         close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
         if close.size:
             fe = _fg_rows(coef.take(close, axis=0), end[close], q.take(close, axis=0))[0]
