@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 import pytest
 from geomdl import NURBS as GEOMDL_NURBS
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from tests.helpers import numpy_calls
@@ -94,6 +94,8 @@ def test_quadratic_with_cosine_weight_is_an_exact_arc(theta: float) -> None:
 
 @settings(max_examples=30, deadline=None)
 @given(rational(), unit)
+# a curve 1e-298 long: its squared speeds underflow (the batch path took them as 0)
+@example((np.array([[0.0, 0.0], [0.0, 1.07971372e-298]]), np.array([1.0, 1.0])), 0.71875)
 def test_scalar_and_batch_paths_agree(data: Any, t: float) -> None:
     """Every query gives the same answer on a float and on an array, to 1e-12."""
     P, w = data

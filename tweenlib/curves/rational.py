@@ -46,6 +46,10 @@ from tweenlib.typing import FloatArray, PointsLike
 
 __all__ = ["RationalBezier", "RationalCurve", "check_weights"]
 
+#: Below this a squared speed has lost digits to underflow (2**-900: the speed itself is
+#: below 2**-450), so the batch speed is taken as a hypot, as the scalar one always is.
+_SQUARE_FLOOR = 2.0**-900
+
 Point = tuple[float, ...]
 
 
@@ -279,7 +283,11 @@ class RationalCurve:
     # -- arc length ------------------------------------------------------------------------
     def _speed_batch(self, idx: Any, u: FloatArray) -> FloatArray:
         v = self._batch(1, idx, u)[1]
-        out: FloatArray = np.sqrt(np.einsum("md,md->m", v, v))
+        squares = np.einsum("md,md->m", v, v)
+        if squares.size and squares.min() < _SQUARE_FLOOR:  # squares underflow: as the
+            hyp: FloatArray = np.hypot.reduce(v, axis=1)  # scalar path, without squaring
+            return hyp
+        out: FloatArray = np.sqrt(squares)
         return out
 
     def _speed_scalar(self, i: int, u: float) -> float:
