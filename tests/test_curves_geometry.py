@@ -10,7 +10,14 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from tweenlib.curves import Bezier, BezierSpline, CubicBezier, CubicHermite, HermiteSpline
+from tweenlib.curves import (
+    Bezier,
+    BezierSpline,
+    CatmullRom,
+    CubicBezier,
+    CubicHermite,
+    HermiteSpline,
+)
 from tweenlib.curves.geometry import curvature_scalar, roots_unit
 
 small = st.floats(min_value=-50.0, max_value=50.0, allow_nan=False)
@@ -153,7 +160,6 @@ def test_many_scalar_queries_agree_with_the_exhaustive_search() -> None:
     (after a few tens of queries): it still agrees with all real roots of (P − q)·P' per
     segment and with the batch path, for queries near, on and far from the curve; the batch
     path then takes its candidates from the grid too (from the segments outside it)."""
-    from tweenlib.curves import CatmullRom
     from tweenlib.curves.geometry import closest_segments
 
     rng = np.random.default_rng(12)
@@ -325,3 +331,18 @@ def test_closest_batch_checks_its_points() -> None:
         s.closest(np.zeros((2, 3)))
     with pytest.raises(ValueError, match=r"points.*finite"):
         s.closest(np.array([[0.0, np.nan]]))
+
+
+def test_prepare_closest_builds_ahead_and_changes_no_answer() -> None:
+    """A spline prepared in advance answers every query as one that builds lazily (its
+    grid at the 64th query): the same parameters and distances, bit for bit."""
+    rng = np.random.default_rng(7)
+    pts = np.cumsum(rng.normal(size=(50, 2)) * 40.0, axis=0)
+    ahead, lazy = CatmullRom(pts), CatmullRom(pts)
+    ahead.prepare_closest()
+    ahead.prepare_closest()  # (a second call keeps what the first built)
+    queries = pts.min(axis=0) + rng.random((100, 2)) * np.ptp(pts, axis=0)
+    for q in queries.tolist():
+        assert ahead.closest(q) == lazy.closest(q)
+    got, want = ahead.closest(queries), lazy.closest(queries)
+    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])

@@ -272,6 +272,12 @@ class ClosestIndex:
             self._grid = self._build_grid()
         return self._grid.cell(q)
 
+    def build_grid(self) -> None:
+        """Build the grid of candidate pieces now, rather than at the ``GRID_AFTER``-th
+        scalar query (where the build, tens of milliseconds, would fall in some frame)."""
+        if self._grid is None:
+            self._grid = self._build_grid()
+
     def _build_grid(self) -> PieceGrid:
         p = self._p
         return PieceGrid(p.centres, p.radii, p.caps, self._piece_info)

@@ -487,6 +487,22 @@ class _Piecewise(CurveOperations):
         idx = np.minimum(t.astype(np.intp), self._n - 1)
         return self._poly.batch(0, idx, t - idx)  # no wrap: t = n is the closing end point
 
+    def prepare_closest(self) -> None:
+        """Build what :meth:`closest` searches now, in a loading screen, instead of lazily:
+        the pieces at the first query and their grid at the 64th, which for a 50-point
+        spline is a pause of about 0.1 s in whatever frame asks it. Queries give the same
+        answers either way.
+
+        >>> from tweenlib.curves import CatmullRom
+        >>> track = CatmullRom([(0, 0), (100, 50), (200, 0), (300, 80)])
+        >>> track.prepare_closest()
+        >>> track.closest((100, 60))[1] < 10.5
+        True
+        """
+        if self._nearest is None:
+            self._nearest = ClosestIndex(self._poly)
+        self._nearest.build_grid()
+
     def _closest(self, point: Any) -> tuple[Any, Any, Any]:
         """``(segment, u, distance)``, each an array for an ``(m, dim)`` array of points."""
         if self._nearest is None:
