@@ -77,13 +77,13 @@ The same model in both batches, so a game can keep one id per enemy across them:
   ``id_index_size``: entries of the id → row index, bounded by about twice the most rows
   held at once, however many were ever added.
 
-Both batches keep their rows in one kind of store (:class:`~tweenlib.batch._store.
+Both batches keep their rows in one kind of store (:class:`~tweenlib.tween.columns.
 ColumnStore`: the id counter and lookups, growth, staging, removal and the clock), in the
 layout that suits them (the lookups differ, the semantics do not): a :class:`FollowerBatch`'s
 rows stay in insertion order, so its id column is increasing and is searched directly (no
 index to maintain on a removal, which compacts the rows anyway); a :class:`TweenBatch` moves
 rows between easing buckets, so it keeps a sorted id → row index
-(:class:`~tweenlib.batch._id_index.IdIndex`). The checks and messages are this module's.
+(kept by the store). The checks and messages are this module's.
 """
 
 from __future__ import annotations
@@ -93,8 +93,8 @@ from typing import Any
 import numpy as np
 
 from tweenlib.batch import _inputs as check
-from tweenlib.batch._id_index import IntArray
 from tweenlib.tween.animation import check_dt
+from tweenlib.tween.columns import IntArray
 from tweenlib.typing import Driven
 
 __all__ = ["Driven", "DrivenBatch"]

@@ -2,7 +2,7 @@
 timing, where the clock puts them, and what they passed on the way (internal).
 
 :class:`FollowerMotion` holds the batch's paths and its rows in an ordered
-:class:`~tweenlib.batch._store.ColumnStore` (one column a number: the inputs, the timing and
+:class:`~tweenlib.tween.columns.ColumnStore` (one column a number: the inputs, the timing and
 the placed state; rows in the order added), and does the work of a frame: the phase of
 every row at the clock (``φ₀ + σ·(τ − t₀)/T``, with an exact remainder far from the
 origin), its distance, parameter and point (tangents when a lateral offset needs them,
@@ -26,11 +26,11 @@ from tweenlib.batch._arc_lookup import INVERSIONS
 from tweenlib.batch._driven import DrivenBatch
 from tweenlib.batch._follower_checks import ONCE, check_one, lookup
 from tweenlib.batch._marker_passes import NO_PASSES, marker_passes
-from tweenlib.batch._store import Column, ColumnStore
 from tweenlib.follow.core import ZERO_SPEED, unit_tangents
 from tweenlib.follow.markers import Marker, MarkerSet, check_markers
 from tweenlib.follow.phase import FAR_LEGS, MODES, legs_passed_rows, split_legs
 from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE
+from tweenlib.tween.columns import Column, ColumnStore
 from tweenlib.typing import CurveLike, FloatArray
 
 __all__ = ["PINGPONG", "FollowerMotion", "legs_of"]

@@ -22,6 +22,7 @@ from tweenlib import easing
 from tweenlib._validate import suggest
 from tweenlib.easing import CubicBezier, Easing, Made, Steps, is_builtin
 from tweenlib.follow.phase import MODES
+from tweenlib.tween.columns import MAX_TIME
 from tweenlib.typing import FloatArray
 
 __all__ = [
@@ -52,10 +53,9 @@ __all__ = [
 #: batch's per-frame multiplier) is finite; subnormal durations are refused.
 MIN_DURATION = float(np.finfo(np.float64).tiny)
 
-#: The longest duration, a quarter of the largest float, and the furthest a batch clock goes,
-#: half of it: loop origins ``(k + 1)·duration`` stay finite.
+#: The longest duration, a quarter of the largest float; the furthest a batch clock goes is
+#: half of it (``MAX_TIME``, the column store's): loop origins ``(k + 1)·duration`` stay finite.
 MAX_DURATION = float(np.finfo(np.float64).max) / 4.0
-MAX_TIME = float(np.finfo(np.float64).max) / 2.0
 
 #: numpy kinds that are real numbers: signed and unsigned integers, floats.
 _REAL_KINDS = "iuf"

@@ -1,7 +1,7 @@
 """The rows of a :class:`~tweenlib.batch.TweenBatch` and the work of a frame: their store,
 the loop phase, the ease and the blend, and the update's reports (internal).
 
-:class:`TweenMotion` keeps the rows in a grouped :class:`~tweenlib.batch._store.ColumnStore`
+:class:`TweenMotion` keeps the rows in a grouped :class:`~tweenlib.tween.columns.ColumnStore`
 (one group per easing, and per overflow-safe form: :data:`WIDE`), in two blocks: the
 per-frame fields, column-major (one contiguous row of floats per field: a frame streams
 through them), and the re-location constants, row-major (a gather of the few rows that
@@ -24,11 +24,11 @@ import numpy as np
 
 from tweenlib.batch._driven import DrivenBatch
 from tweenlib.batch._phase import LOOP_DUST, end_margin, locate, loop_origin, loop_threshold, split
-from tweenlib.batch._store import Column, ColumnStore, IntArray
 from tweenlib.batch._tween_checks import Checked
 from tweenlib.easing import Easing, Steps, kernel, linear
 from tweenlib.interpolate import lerp_color_array
 from tweenlib.tween.animation import MAX_REPEATS_PER_UPDATE
+from tweenlib.tween.columns import Column, ColumnStore, IntArray
 from tweenlib.typing import FloatArray
 
 __all__ = ["END", "PH", "START", "STEP", "VALUE", "WIDE", "TweenMotion"]

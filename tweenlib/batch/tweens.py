@@ -24,7 +24,7 @@ form of the same function, and the blend is ``start + e·step`` rather than
 ``(1 − e)·start + e·end`` (within an ulp).
 
 Per frame the cost is a handful of whole-array passes plus one ease call per distinct
-easing: rows are bucketed by easing (a grouped :mod:`tweenlib.batch._store`) and the loop
+easing: rows are bucketed by easing (a grouped :mod:`tweenlib.tween.columns` store) and the loop
 phase is two subtractions (:mod:`tweenlib.batch._phase`), the exact ``fmod`` running only
 for rows that reached a loop end this frame. The ease call is the easing's unchecked kernel
 (:func:`tweenlib.easing._core.kernel`: ``p`` is clipped to [0, 1] already, so the public
@@ -36,7 +36,7 @@ Limits, each refused at the call with the argument named: inputs are real number
 (bools, complex, datetimes, strings and objects raise ``TypeError``); a duration is 0 or
 between the smallest normal float (``1/duration`` finite) and a quarter of the largest; the
 clock stops at half the largest float (a ``dt`` past it raises). Ids come from a counter and
-are never reused; the id index holds live ids only (:mod:`tweenlib.batch._id_index`), so it
+are never reused; the id index holds live ids only (:mod:`tweenlib.tween.columns`), so it
 stays within about twice the live rows however many were ever added (:attr:`~TweenBatch.
 id_index_size`). An update costs the same whatever its ``dt``: the loop is found with
 ``fmod``, never walked, ``looped`` names a row at most once per update and a ``repeat=-1``
@@ -55,10 +55,10 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib.batch._store import IntArray
 from tweenlib.batch._tween_checks import check_layout, check_many, check_single
 from tweenlib.batch._tween_motion import PH, VALUE, TweenMotion
 from tweenlib.easing import Easing
+from tweenlib.tween.columns import IntArray
 from tweenlib.typing import EaseLike, FloatArray
 
 __all__ = ["TweenBatch"]

@@ -1,4 +1,4 @@
-"""The id → row index of a batch whose rows move (internal).
+"""The id → row index of a column store whose rows move (internal to `columns`).
 
 Ids come from a counter and are never reused. The index holds the live ids only, sorted:
 ids are issued in increasing order, so new ones are appended; a removed id is marked dead and

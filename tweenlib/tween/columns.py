@@ -1,8 +1,10 @@
-"""The column store both batches keep their rows in (internal).
+"""The column store that keeps rows of numbers: the batches' rows, shared down the layers.
 
 A :class:`ColumnStore` owns what :class:`~tweenlib.batch.TweenBatch` and
 :class:`~tweenlib.batch.FollowerBatch` share about rows, so each batch only says what its
-columns mean:
+columns mean. It lives in the tween engine's layer (next to :mod:`tweenlib.tween.clock`)
+so that the layers above import it through its public names (:class:`Column`,
+:class:`ColumnStore`, :data:`IntArray`, :data:`MAX_TIME`), and the engine may use it too:
 
 - **Columns.** Named arrays (:class:`Column`: a dtype, and the dimensions before and after
   the row axis), all with room for :attr:`~ColumnStore.capacity` rows. A block with
@@ -36,7 +38,7 @@ Two layouts, chosen when the store is made:
   moves at most ``d`` rows (its first ``d`` rows to its far end, or all of it when it is
   shorter): O(groups × m) row moves, never O(n); the order of rows inside a group is not
   kept. Rows move, so ids are looked up in a sorted id → row index
-  (:class:`~tweenlib.batch._id_index.IdIndex`) that holds the live ids only.
+  (:class:`~tweenlib.tween._id_index.IdIndex`) that holds the live ids only.
 """
 
 from __future__ import annotations
@@ -47,12 +49,15 @@ from typing import Any, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib.batch import _inputs as check
-from tweenlib.batch._id_index import IdIndex, IntArray
+from tweenlib.tween._id_index import IdIndex, IntArray
 from tweenlib.tween.animation import check_dt
 from tweenlib.tween.clock import Clock
 
-__all__ = ["Column", "ColumnStore", "IntArray"]
+__all__ = ["MAX_TIME", "Column", "ColumnStore", "IntArray"]
+
+#: The furthest a store's clock goes: half the largest float, so that loop origins
+#: ``(k + 1)·duration`` of durations up to a quarter of it stay finite.
+MAX_TIME = float(np.finfo(np.float64).max) / 2.0
 
 _ALL = slice(None)
 
@@ -318,9 +323,9 @@ class ColumnStore:
         clock is not moved (``clock.advance`` does that)."""
         step = check_dt(dt)
         now = self.clock.now
-        if now + step > check.MAX_TIME:
+        if now + step > MAX_TIME:
             raise ValueError(
-                f"dt = {dt!r} would carry the batch clock past {check.MAX_TIME!r} s, half "
+                f"dt = {dt!r} would carry the batch clock past {MAX_TIME!r} s, half "
                 f"the largest float (time is {now!r})"
             )
         return step
