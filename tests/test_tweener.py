@@ -589,3 +589,24 @@ def test_to_with_space_blends_the_attribute_as_a_colour() -> None:
     assert lamp.tint == (0, 0, 255) and lamp.hexed == "#0000ff"
     with pytest.raises(ValueError, match="space must be one of"):
         tw.to(lamp, {"tint": (0, 0, 0)}, 1.0, space="lab")
+
+
+def test_batch_lean_rows_keep_their_order_as_rows_come_and_go() -> None:
+    """``overwrite="none"``: the later of two tweens of one property writes last, on the
+    batch lean path too, while other rows end and are removed around them."""
+    tw = Tweener(vectorize_from=16)
+    shared = [Box() for _ in range(40)]
+    later = []
+    for i, box in enumerate(shared):
+        tw.to(box, {"x": 1.0 + i}, 3.0, overwrite="none")
+        later.append(tw.to(box, {"x": -1.0 - i}, 2.0, overwrite="none"))
+    fillers = [Box() for _ in range(200)]
+    for i, box in enumerate(fillers):  # rows that end one after another: removals
+        tw.to(box, {"x": 5.0}, 0.05 + 0.01 * i)
+    for step in range(1, 120):
+        tw.update(1 / 60)
+        if step % 7 == 0:
+            tw.to(Box(), {"x": 1.0}, 0.2)  # and rows that come in
+        assert tw.stats()["lean_groups"] >= 1
+        for box, b in zip(shared, later, strict=True):
+            assert box.x == pytest.approx(b.value_at(step / 60)["x"], abs=1e-9)

@@ -15,8 +15,8 @@ Two evaluation paths (see docs/architecture.md):
   one C-level ``map``. Both compute ``u / duration`` and the blend with the same IEEE
   operations, so they agree to the easings' 1e-12.
 
-The tail, the groups and when they are rebuilt are shared with the typed rows
-(``_rowset``).
+The tail, the groups (their numbers in a column store, ``tweenlib.tween.columns``) and
+how rows come and go are shared with the typed rows (``_rowset``).
 
 A row whose write raises (a setter that refuses the value) or whose ease raises is taken
 out and reported with its error as *broken*; the other rows are still written.
@@ -29,12 +29,14 @@ import functools
 import operator
 import weakref
 from collections.abc import Callable
+from itertools import compress
 from typing import Any
 
 import numpy as np
 
 from tweenlib.easing import is_builtin
 from tweenlib.tween._rowset import Broken, Group, RowSet
+from tweenlib.tween.columns import Column
 
 __all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume", "write_targets"]
 
@@ -43,6 +45,9 @@ __all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume", "w
 BATCH_MIN = 64
 
 Row = tuple[Any, ...]
+
+#: A float group's own columns (the store adds ``t_act`` and ``dur``): the ends.
+_COLUMNS = {"a": Column(np.float64), "b": Column(np.float64)}
 
 
 #: Runs an iterator to its end in C (a zero-length deque keeps nothing).
@@ -75,34 +80,69 @@ def batchable(ease: Callable[[float], float]) -> bool:
 
 
 class _Group(Group[Row]):
-    """Rows sharing one ease, one alive-check flag and one kind of reference, as arrays.
+    """Rows sharing one ease, one alive-check flag and one kind of reference: their
+    numbers (``t_act``, ``dur``, ends ``a``, ``b``) in the group's column store, their
+    tweens, references, names and write targets in lists in the store's row order.
 
     Targets that cannot be weakly referenced (``__slots__`` without ``__weakref__``) are held
     strongly by their tween anyway; their group keeps the objects themselves, so the
     per-frame write is the same one C-level ``setattr`` loop as for weak references."""
 
-    __slots__ = ("_high", "_low", "a", "b", "check", "names", "refs", "targets")
+    __slots__ = ("_high", "_low", "_work", "a", "b", "check", "names", "refs", "strong",
+                 "targets")  # fmt: skip
 
     def __init__(self, rows: list[Row], strong: bool) -> None:
-        super().__init__([r[0] for r in rows], [r[3] for r in rows], [r[4] for r in rows],
-                         rows[0][7])  # fmt: skip
-        self.refs = [r[1] for r in rows]
-        self.targets = write_targets(self.refs, strong)
-        self.names = [r[2] for r in rows]
-        self.a = np.array([r[5] for r in rows])
-        self.b = np.array([r[6] for r in rows])
-        self._low, self._high = np.empty(len(rows)), np.empty(len(rows))
+        self.refs: list[Callable[[], Any]] = []
+        self.names: list[str] = []
+        self.targets: list[Any] | None = []
+        self.strong = strong
         self.check = rows[0][8]
+        self._work = np.empty((2, 0))  # the blend's buffers, for the store's capacity
+        super().__init__(_COLUMNS, rows, rows[0][7])
+
+    def _values(self, rows: list[Row]) -> dict[str, Any]:
+        return {name: np.array([r[k] for r in rows], dtype=np.float64)
+                for name, k in (("t_act", 3), ("dur", 4), ("a", 5), ("b", 6))}  # fmt: skip
+
+    def _extend(self, rows: list[Row]) -> None:
+        self.tweens += [r[0] for r in rows]
+        refs = [r[1] for r in rows]
+        self.refs += refs
+        self.names += [r[2] for r in rows]
+        if self.targets is not None:
+            more = write_targets(refs, self.strong)
+            self.targets = None if more is None else self.targets + more
+
+    def _compress(self, keep: list[bool]) -> None:
+        self.tweens = list(compress(self.tweens, keep))
+        self.refs = list(compress(self.refs, keep))
+        self.names = list(compress(self.names, keep))
+        if self.targets is not None:
+            self.targets = list(compress(self.targets, keep))
+        else:  # a target was gone: with its row removed, the C-level write may come back
+            self.targets = write_targets(self.refs, self.strong)
+
+    def _views(self, blocks: dict[str, Any], n: int) -> None:
+        self.a, self.b = blocks["a"][:n], blocks["b"][:n]
+        cap = self.store.capacity
+        if self._work.shape[1] != cap:  # (the store grew: buffers for its capacity)
+            self._work = np.empty((2, cap))
+        self._low, self._high = self._work[0, :n], self._work[1, :n]
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         e = self.eased(now, fell)
         low = np.subtract(1.0, e, out=self._low)  # (1 − e)·a + e·b, as the scalar path
         low *= self.a
         vals = np.add(low, np.multiply(e, self.b, out=self._high), out=low).tolist()
-        if self.nlive == len(vals) and not self.check:
+        if not self.check:
             try:  # the common case: one C-level setattr loop
                 objs = self.targets if self.targets is not None else map(call, self.refs)
-                consume(map(setattr, objs, self.names, vals))
+                if self.nlive == len(vals):
+                    consume(map(setattr, objs, self.names, vals))
+                else:  # rows fell this frame: the others still in one C-level loop
+                    live = self.live.tolist()
+                    consume(map(setattr, compress(objs, live), compress(self.names, live),
+                                compress(vals, live)))  # fmt: skip
                 return
             except Exception:
                 pass  # a target is gone (None has no attribute) or a write raised: row by row

@@ -1,25 +1,34 @@
 """What the Tweener's two lean paths share: a scalar tail of rows and whole-array groups
 (internal; the float rows in ``_lean``, the rows of other types in ``_typed_rows``).
 
-Rows are added to the tail (a Python loop, no numpy call). Between frames :meth:`settle`
-regroups: from ``batch_min`` rows the rows whose ease has an array path are grouped by a
-key the kind of row gives (ease, alive-check, reference kind, and for typed rows the value
-builder), and each group of at least ``batch_min`` rows runs whole-array; the rest stay in
-the tail. Rows added later run in the tail until they are a quarter of the groups; rows
-that fall are masked out, and the groups are rebuilt when a quarter of them is dead. A
-row whose tween left the lean path for another reason (a control) is dropped at the next
-run.
+Rows are added to the tail (a Python loop, no numpy call) unless their key already has a
+group. Between frames :meth:`RowSet.settle` regroups the tail once it grew by a quarter:
+from ``batch_min`` rows the rows whose ease has an array path are grouped by a key the
+kind of row gives (ease, alive-check, reference kind, and for typed rows the value
+builder), and each key with at least ``batch_min`` rows becomes a group that runs
+whole-array; the rest stay in the tail.
+
+A group keeps its per-row numbers in a :class:`~tweenlib.tween.columns.ColumnStore` (the
+one the batches use; ordered layout) and its per-row objects (tweens, references, names,
+write targets) in lists aligned with the store's rows. A new row of a grouped key is
+staged by the group's store and stored at its end at the next settle; rows that fall,
+break or leave (a control) are masked out for the frames until they are an eighth of the
+group, then removed by the store's compaction and the lists compacted by the same mask
+(both keep the order the rows were added in, so with ``overwrite="none"`` the last tween
+of a property still writes last; O(rows) a compaction, amortised O(1) a removal).
+Meanwhile the other rows are still written by one C-level loop.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable
+from collections.abc import Hashable, Mapping
 from typing import Any, Generic, TypeVar
 
 import numpy as np
 
 from tweenlib.easing import kernel
+from tweenlib.tween.columns import Column, ColumnStore, IntArray
 from tweenlib.typing import FloatArray
 
 __all__ = ["Broken", "Group", "RowSet"]
@@ -29,9 +38,20 @@ Broken = list[tuple[Any, Exception]]
 
 RowT = TypeVar("RowT")
 
+#: An empty calm window: every frame takes the end test and the clip.
+_NEVER_CALM = (math.inf, -math.inf)
+
 
 class Group(Generic[RowT]):
-    """The rows of one group: which are live, the tweens they belong to, and their clock.
+    """The rows of one group key: their numbers in an ordered column store, the per-row
+    objects in lists aligned with the store's rows, and their clock.
+
+    The numbers (``t_act``, ``dur``, ``calm_end`` and the kind's columns) are the columns
+    of an ordered store; the tweens (and the kind's references, names, writers) are lists
+    in the store's row order. Rows come in between frames, staged by the store
+    (:meth:`stage`, stored at the end by :meth:`settle`); a row that falls, breaks or
+    leaves is masked out, and removed at a :meth:`settle` once they are an eighth of the
+    rows (the store's compaction; the lists by the same mask).
 
     The rows share one built-in ease; :meth:`eased` gives their eased knobs each frame in
     buffers the group keeps (no fresh arrays a frame): ``u = now − t_act``, ``u / dur``,
@@ -39,36 +59,119 @@ class Group(Generic[RowT]):
     array path runs). While the driver time is within :attr:`calm` no row can have ended
     and every ``u`` is >= 0, so the end test and the clip are skipped."""
 
-    __slots__ = ("_eased", "_kernel", "_knob", "calm", "dur", "ease", "live", "nlive",
-                 "t_act", "tweens")  # fmt: skip
+    __slots__ = ("_buffers", "_eased", "_gone", "_kernel", "_knob", "calm", "dur", "ease",
+                 "live", "nlive", "store", "t_act", "tweens")  # fmt: skip
 
-    def __init__(self, tweens: list[Any], t_act: list[float], dur: list[float], ease: Any) -> None:
-        self.tweens = tweens
-        self.live: np.ndarray[Any, np.dtype[np.bool_]] = np.ones(len(tweens), dtype=bool)
-        self.nlive = len(tweens)
-        self.t_act = np.array(t_act, dtype=np.float64)
-        self.dur = np.array(dur, dtype=np.float64)
+    def __init__(self, columns: Mapping[str, Column], rows: list[RowT], ease: Any) -> None:
+        self.store = ColumnStore(
+            {
+                "t_act": Column(np.float64),
+                "dur": Column(np.float64),
+                "calm_end": Column(np.float64),
+                **columns,
+            },
+            len(rows),
+        )
+        self.tweens: list[Any] = []
         self.ease = ease
         self._kernel = kernel(ease)
-        self._knob = np.empty(len(tweens))
-        self._eased = np.empty(len(tweens))
-        self.calm = self._calm()
+        self._gone: list[int] = []
+        self._buffers = np.empty((2, 0))  # the knobs and the eased knobs, for the capacity
+        self.calm = _NEVER_CALM
+        self._store(rows, self.store.reserve(len(rows)))
+        self._refresh()
 
-    def _calm(self) -> tuple[float, float]:
-        """The driver times ``[since, until)`` in which every live row has
-        ``0 <= now − t_act < dur`` in floating point: from the latest start (no ``u < 0``)
-        to the earliest end less a margin of 1e-9 of its magnitude, far more than the
-        rounding of ``now − t_act`` and of the bound itself (empty when nothing is live)."""
-        t, d = self.t_act[self.live], self.dur[self.live]
-        if not t.size:
-            return (math.inf, -math.inf)
-        return (float(t.max()), float((t + d - 1e-9 * (d + np.abs(t))).min()))
+    # -- what a kind of row provides --------------------------------------------------------
+    def _values(self, rows: list[RowT]) -> dict[str, Any]:
+        """The new rows' numbers, per column of the store (``t_act`` and ``dur`` too)."""
+        raise NotImplementedError
+
+    def _extend(self, rows: list[RowT]) -> None:
+        """Extend the per-row lists (``tweens`` too) by the new rows."""
+        raise NotImplementedError
+
+    def _compress(self, keep: list[bool]) -> None:
+        """Keep the per-row list entries where ``keep`` is true (``tweens`` too)."""
+        raise NotImplementedError
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         raise NotImplementedError
 
     def live_rows(self) -> list[RowT]:
         raise NotImplementedError
+
+    # -- rows in and out --------------------------------------------------------------------
+    def stage(self, row: RowT) -> None:
+        """Keep a new row for the next :meth:`settle`."""
+        self.store.stage((row,))
+
+    def settle(self) -> None:
+        """Between frames: store the staged rows; remove the rows that fell, broke or left
+        once they are an eighth of the group (each removal costs a handful of numpy calls
+        whatever its size: until then they stay masked out)."""
+        gone = self._gone
+        compact = bool(gone) and len(gone) * 8 >= self.store.n
+        if compact:  # the store compacts its rows, keeping their order; the lists the same
+            keep = np.ones(self.store.n, dtype=bool)
+            keep[gone] = False
+            self.store.remove(np.array(gone, dtype=np.int64))
+            self._gone = []
+            self._compress(keep.tolist())
+        added = 0
+        if self.store.staged:
+            rows, ids = self.store.take_staged()
+            added = len(rows)
+            self._store([r[0] for r in rows], ids)
+        if compact:
+            self._refresh()
+        elif added:
+            self._refresh(added)
+
+    def _store(self, rows: list[RowT], ids: IntArray) -> None:
+        values = self._values(rows)
+        t, d = values["t_act"], values["dur"]
+        values["calm_end"] = t + d - 1e-9 * (d + np.abs(t))  # (see _calm)
+        at = self.store.append(ids)  # (at the end, in the order added)
+        blocks = self.store.blocks
+        for name, column in values.items():
+            blocks[name][..., at] = column  # (the row axis is last: no per-row dimensions)
+        self._extend(rows)
+
+    def _refresh(self, added: int | None = None) -> None:
+        """Views of the rows' columns and buffers for them after the rows changed: all live
+        (after a removal), or ``added`` rows more at the end."""
+        store = self.store
+        blocks, n, cap = store.blocks, store.n, store.capacity
+        self.t_act: FloatArray = blocks["t_act"][:n]
+        self.dur: FloatArray = blocks["dur"][:n]
+        if self._buffers.shape[1] != cap:  # (the store grew: buffers for its capacity)
+            self._buffers = np.empty((2, cap))
+        self._knob, self._eased = self._buffers[0, :n], self._buffers[1, :n]
+        self._views(blocks, n)
+        if added is None:
+            self.live: np.ndarray[Any, np.dtype[np.bool_]] = np.ones(n, dtype=bool)
+            self.nlive = n
+            self.calm = self._calm(slice(0, n))
+            return
+        self.live = np.concatenate([self.live, np.ones(added, dtype=bool)])
+        self.nlive += added
+        if self.calm is not _NEVER_CALM:  # (rows masked out: no calm until they are removed)
+            since, until = self._calm(slice(n - added, n))
+            self.calm = (max(self.calm[0], since), min(self.calm[1], until))
+
+    def _views(self, blocks: dict[str, Any], n: int) -> None:
+        """The kind's views of its columns' ``n`` rows and its buffers for them."""
+
+    def _calm(self, rows: slice) -> tuple[float, float]:
+        """The driver times ``[since, until)`` in which each of the (live) ``rows`` has
+        ``0 <= now − t_act < dur`` in floating point: from the latest start (no ``u < 0``)
+        to the earliest end less a margin of 1e-9 of its magnitude, far more than the
+        rounding of ``now − t_act`` and of the bound itself (the ``calm_end`` column;
+        empty when there are no rows)."""
+        if rows.start == rows.stop:
+            return _NEVER_CALM
+        ends = self.store.blocks["calm_end"]
+        return (float(self.t_act[rows].max()), float(ends[rows].min()))
 
     def eased(self, now: float, fell: list[Any]) -> FloatArray:
         """The eased knob of every row at driver time ``now`` (a buffer reused each frame):
@@ -83,7 +186,7 @@ class Group(Generic[RowT]):
             if over.any():
                 for i in np.flatnonzero(over & self.live).tolist():
                     self.take_out(i, fell)
-                self.calm = self._calm()
+                self.calm = _NEVER_CALM  # (until the rows are removed, at the settle)
             np.divide(knob, self.dur, out=knob)
             np.clip(knob, 0.0, 1.0, out=knob)
         self._kernel(knob, self._eased)
@@ -94,6 +197,7 @@ class Group(Generic[RowT]):
         if self.live[i]:
             self.live[i] = False
             self.nlive -= 1
+            self._gone.append(i)
             if fell is not None:
                 fell.append(self.tweens[i])
 
@@ -101,8 +205,7 @@ class Group(Generic[RowT]):
         """Mask out rows whose tween left the lean path for another reason (a control)."""
         for i, tw in enumerate(self.tweens):
             if self.live[i] and not tw._fast:
-                self.live[i] = False
-                self.nlive -= 1
+                self.take_out(i, None)
 
 
 class RowSet(Generic[RowT]):
@@ -112,6 +215,7 @@ class RowSet(Generic[RowT]):
         self.batch_min = batch_min
         self._tail: list[RowT] = []
         self._groups: list[Group[RowT]] = []
+        self._by_key: dict[Hashable, Group[RowT]] = {}
         self._left = False
         self._changed = False  # rows added, fallen, broken or left since the last settle
         self._kept = 0  # rows the last regroup left in the tail (no array path, few of a key)
@@ -134,7 +238,7 @@ class RowSet(Generic[RowT]):
 
     # shared -------------------------------------------------------------------------------
     def __len__(self) -> int:
-        return len(self._tail) + sum(g.nlive for g in self._groups)
+        return len(self._tail) + sum(g.nlive + len(g.store.staged) for g in self._groups)
 
     def __bool__(self) -> bool:  # (per frame: cheaper than the count)
         return bool(self._tail or self._groups)
@@ -145,7 +249,12 @@ class RowSet(Generic[RowT]):
         return len(self._groups)
 
     def add(self, row: RowT) -> None:
-        self._tail.append(row)
+        """A new row: staged by its key's group if there is one, else into the tail."""
+        group = self._by_key.get(self._key(row)) if self._groups else None
+        if group is not None:
+            group.stage(row)
+        else:
+            self._tail.append(row)
         self._changed = True
 
     def left(self) -> None:
@@ -176,37 +285,48 @@ class RowSet(Generic[RowT]):
         return fell
 
     def settle(self) -> None:
-        """Between frames: regroup when the tail or the dead rows grew large (nothing to
-        do when no row was added, fell, broke or left since the last settle)."""
+        """Between frames: the groups drop their gone rows and store their staged ones; the
+        tail is regrouped when it grew by a quarter (nothing to do when no row was added,
+        fell, broke or left since the last settle)."""
         if not self._changed:
             return
         self._changed = False
+        if self._groups:
+            for g in self._groups:
+                g.settle()
+            if not all(g.nlive for g in self._groups):
+                self._by_key = {k: g for k, g in self._by_key.items() if g.nlive}
+                self._groups = list(self._by_key.values())
         live = sum(g.nlive for g in self._groups)
-        size = sum(len(g.tweens) for g in self._groups)
         tail = len(self._tail)
         if live + tail < self.batch_min:
             if self._groups:  # few rows left: back to the scalar path
                 self._tail = self._live_rows() + self._tail
-                self._groups = []
+                self._groups, self._by_key = [], {}
             self._kept = 0
             return
         grown = tail - min(self._kept, tail)  # (rows added since, not those kept there)
-        if grown * 4 > max(size, self.batch_min) or (size and (size - live) * 4 > size):
+        if grown * 4 > max(self._kept, self.batch_min):
             by_key: dict[Hashable, list[RowT]] = {}
             scalar: list[RowT] = []
-            for r in self._live_rows() + self._tail:
+            for r in self._tail:
                 key = self._key(r)
                 if key is None:
                     scalar.append(r)
                 else:
                     by_key.setdefault(key, []).append(r)
-            groups = []
             for key, rows in by_key.items():
-                if len(rows) < self.batch_min:  # too few to pay the group's numpy calls
+                group = self._by_key.get(key)
+                if group is not None:  # (rows kept in the tail when their group was made)
+                    for r in rows:
+                        group.stage(r)
+                    group.settle()
+                elif len(rows) < self.batch_min:  # too few to pay the group's numpy calls
                     scalar += rows
                 else:
-                    groups.append(self._group(rows, key))
-            self._groups, self._tail, self._kept = groups, scalar, len(scalar)
+                    self._by_key[key] = self._group(rows, key)
+            self._groups = list(self._by_key.values())
+            self._tail, self._kept = scalar, len(scalar)
 
     def _live_rows(self) -> list[RowT]:
         return [r for g in self._groups for r in g.live_rows()]

@@ -37,7 +37,7 @@ from __future__ import annotations
 import operator
 import weakref
 from collections.abc import Callable, Hashable, Iterable
-from itertools import repeat
+from itertools import compress, repeat
 from typing import Any
 
 import numpy as np
@@ -46,6 +46,7 @@ from tweenlib.interpolate import Prepared
 from tweenlib.interpolate.prepared import is_numeric, rows_stream
 from tweenlib.tween._lean import batchable, call, consume, write_targets
 from tweenlib.tween._rowset import Broken, Group, RowSet
+from tweenlib.tween.columns import Column
 from tweenlib.tween.props import RowsForm, writer_rows
 
 __all__ = ["TYPED_BATCH_MIN", "TypedRow", "TypedRows"]
@@ -113,37 +114,73 @@ class _Group(Group[TypedRow]):
     row's own ``put`` (owners that hand out copies)."""
 
     __slots__ = ("_high", "check", "end", "last", "names", "owner", "refs", "rows", "start",
-                 "stream", "targets", "values")  # fmt: skip
+                 "stream", "strong", "targets", "values")  # fmt: skip
 
     def __init__(self, rows: list[TypedRow], key: tuple[Any, ...]) -> None:
-        super().__init__([r.tween for r in rows], [r.t_act for r in rows],
-                         [r.dur for r in rows], rows[0].ease)  # fmt: skip
-        self.rows = rows
-        # columns as rows of the arrays, (width, m): each column is contiguous, so the
-        # blend broadcasts the knobs along it and a rows builder's per-column work (and
-        # its ``tolist``) runs on contiguous memory; the builder gets the (m, width) view
-        self.start = np.array([r.prep.start_columns for r in rows], dtype=np.float64).T.copy()
-        self.end = np.array([r.prep.end_columns for r in rows], dtype=np.float64).T.copy()
-        self._high = np.empty_like(self.end)
+        self.rows: list[TypedRow] = []
+        self.refs: list[Callable[[], Any]] = []
+        self.targets: list[Any] | None = []
+        self.strong = bool(key[2])
         self.check = rows[0].check
         self.values: RowsForm = key[4]
         self.stream = rows_stream(self.values)
-        self.refs = [r.ref for r in rows]
-        self.targets = write_targets(self.refs, strong=key[2])
         write = key[5]
-        self.names: list[str] | None = [r.parts[0] for r in rows] if write == "name" else None
+        self.names: list[str] | None = [] if write == "name" else None
         self.owner: Callable[[Any], Any] | None = None
         self.last = ""
         if isinstance(write, tuple):  # ("owner", parts): one dotted path, live owners
             parts = write[1]
             self.owner, self.last = operator.attrgetter(".".join(parts[:-1])), parts[-1]
+        # columns as rows of the blocks, (width, m): each column is contiguous, so the
+        # blend broadcasts the knobs along it and a rows builder's per-column work (and
+        # its ``tolist``) runs on contiguous memory; the builder gets the (m, width) view
+        width = (len(rows[0].prep.start_columns or ()),)  # (grouped rows have columns)
+        columns = {
+            "start": Column(np.float64, before=width),
+            "end": Column(np.float64, before=width),
+        }
+        super().__init__(columns, rows, rows[0].ease)
+
+    def _values(self, rows: list[TypedRow]) -> dict[str, Any]:
+        return {
+            "t_act": np.array([r.t_act for r in rows], dtype=np.float64),
+            "dur": np.array([r.dur for r in rows], dtype=np.float64),
+            "start": np.array([r.prep.start_columns for r in rows], dtype=np.float64).T,
+            "end": np.array([r.prep.end_columns for r in rows], dtype=np.float64).T,
+        }
+
+    def _extend(self, rows: list[TypedRow]) -> None:
+        self.rows += rows
+        self.tweens += [r.tween for r in rows]
+        refs = [r.ref for r in rows]
+        self.refs += refs
+        if self.names is not None:
+            self.names += [r.parts[0] for r in rows]
+        if self.targets is not None:
+            more = write_targets(refs, self.strong)
+            self.targets = None if more is None else self.targets + more
+
+    def _compress(self, keep: list[bool]) -> None:
+        self.rows = list(compress(self.rows, keep))
+        self.tweens = list(compress(self.tweens, keep))
+        self.refs = list(compress(self.refs, keep))
+        if self.names is not None:
+            self.names = list(compress(self.names, keep))
+        if self.targets is not None:
+            self.targets = list(compress(self.targets, keep))
+        else:  # a target was gone: with its row removed, the C-level write may come back
+            self.targets = write_targets(self.refs, self.strong)
+
+    def _views(self, blocks: dict[str, Any], n: int) -> None:
+        self.start, self.end = blocks["start"][:, :n], blocks["end"][:, :n]
+        self._high = np.empty_like(self.end)
 
     def run(self, now: float, fell: list[Any], broken: Broken) -> None:
         e = self.eased(now, fell)
         low = self.start * np.subtract(1.0, e)  # (1 − e)·start + e·end, as ``at``; a fresh
         low += np.multiply(self.end, e, out=self._high)  # array: the values may keep it
         block = low.T
-        if self.stream is not None and self.nlive == len(self.tweens) and not self.check:
+        if self.stream is not None and not self.check:
             try:  # the common case: each value written as it is made (see ``streaming``)
                 if self._write_all(self.stream(block)):
                     return
@@ -156,7 +193,7 @@ class _Group(Group[TypedRow]):
         if values is None:  # not converted in one call: row by row
             self._set_rows(block.tolist(), fell, broken)
             return
-        if self.stream is None and self.nlive == len(values) and not self.check:
+        if self.stream is None and not self.check:
             try:
                 if self._write_all(values):
                     return
@@ -165,13 +202,18 @@ class _Group(Group[TypedRow]):
         self._write_rows(values, fell, broken)
 
     def _write_all(self, values: Iterable[Any] | None) -> bool:
-        """Every row's value written by one C-level (owner,) ``setattr`` loop; False if the
+        """Every live row's value written by one C-level (owner,) ``setattr`` loop; False if the
         group has no such write or the values are not made in one call."""
         if values is None:
             return False
-        objs = self.targets if self.targets is not None else map(call, self.refs)
-        if self.names is not None:
-            consume(map(setattr, objs, self.names, values))
+        objs: Iterable[Any] = self.targets if self.targets is not None else map(call, self.refs)
+        names: Iterable[str] | None = self.names
+        if self.nlive < len(self.tweens):  # rows fell this frame: the others in one loop
+            live = self.live.tolist()
+            objs, values = compress(objs, live), compress(values, live)
+            names = None if names is None else compress(names, live)
+        if names is not None:
+            consume(map(setattr, objs, names, values))
             return True
         if self.owner is not None:
             consume(map(setattr, map(self.owner, objs), repeat(self.last), values))

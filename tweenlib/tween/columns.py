@@ -1,10 +1,13 @@
-"""The column store that keeps rows of numbers: the batches' rows, shared down the layers.
+"""The column store that keeps rows of numbers: the batches' rows and the Tweener's lean
+groups'.
 
 A :class:`ColumnStore` owns what :class:`~tweenlib.batch.TweenBatch` and
 :class:`~tweenlib.batch.FollowerBatch` share about rows, so each batch only says what its
 columns mean. It lives in the tween engine's layer (next to :mod:`tweenlib.tween.clock`)
 so that the layers above import it through its public names (:class:`Column`,
-:class:`ColumnStore`, :data:`IntArray`, :data:`MAX_TIME`), and the engine may use it too:
+:class:`ColumnStore`, :data:`IntArray`, :data:`MAX_TIME`), and the engine uses it too
+(each lean group of a Tweener is an ordered store: its lists of per-row objects are
+compacted with the same mask as the store's rows):
 
 - **Columns.** Named arrays (:class:`Column`: a dtype, and the dimensions before and after
   the row axis), all with room for :attr:`~ColumnStore.capacity` rows. A block with
