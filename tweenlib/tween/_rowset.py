@@ -107,8 +107,8 @@ class Group(Generic[RowT]):
 
     def settle(self) -> None:
         """Between frames: store the staged rows; remove the rows that fell, broke or left
-        once they are an eighth of the group (each removal costs a handful of numpy calls
-        whatever its size: until then they stay masked out)."""
+        once they are an eighth of the group (a compaction is a few numpy calls and a pass
+        over the rows, whatever it removes: until then they stay masked out)."""
         gone = self._gone
         compact = bool(gone) and len(gone) * 8 >= self.store.n
         if compact:  # the store compacts its rows, keeping their order; the lists the same
