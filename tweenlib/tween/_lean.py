@@ -38,7 +38,8 @@ from tweenlib.easing import is_builtin
 from tweenlib.tween._rowset import Broken, Group, RowSet
 from tweenlib.tween.columns import Column
 
-__all__ = ["BATCH_MIN", "Broken", "LeanRows", "batchable", "call", "consume", "write_targets"]
+__all__ = ["BATCH_MIN", "Broken", "LeanRows", "appended_targets", "batchable", "call", "consume",
+           "kept_targets", "write_targets"]  # fmt: skip
 
 #: Rows from which the batch path is used (measured: the two paths cost the same near 64
 #: rows, the batch path 0.8x the scalar loop at 100 and 0.6x at 256).
@@ -72,6 +73,28 @@ def write_targets(refs: list[Callable[[], Any]], strong: bool) -> list[Any] | No
     if any(obj is None for obj in objs):
         return None
     return [weakref.proxy(obj) for obj in objs]
+
+
+def appended_targets(
+    targets: list[Any] | None, refs: list[Callable[[], Any]], strong: bool
+) -> list[Any] | None:
+    """A group's write targets after rows of ``refs`` were appended to it (None stays None:
+    a target was gone, and the group writes row by row until its rows are compacted)."""
+    if targets is None:
+        return None
+    more = write_targets(refs, strong)
+    return None if more is None else targets + more
+
+
+def kept_targets(
+    targets: list[Any] | None, keep: list[bool], kept_refs: list[Callable[[], Any]], strong: bool
+) -> list[Any] | None:
+    """A group's write targets after its rows were compacted to ``keep`` (the references
+    left: ``kept_refs``); where a target was gone, its row is out now, and the C-level
+    write may come back."""
+    if targets is not None:
+        return list(compress(targets, keep))
+    return write_targets(kept_refs, strong)
 
 
 def batchable(ease: Callable[[float], float]) -> bool:
@@ -109,18 +132,13 @@ class _Group(Group[Row]):
         refs = [r[1] for r in rows]
         self.refs += refs
         self.names += [r[2] for r in rows]
-        if self.targets is not None:
-            more = write_targets(refs, self.strong)
-            self.targets = None if more is None else self.targets + more
+        self.targets = appended_targets(self.targets, refs, self.strong)
 
     def _compress(self, keep: list[bool]) -> None:
         self.tweens = list(compress(self.tweens, keep))
         self.refs = list(compress(self.refs, keep))
         self.names = list(compress(self.names, keep))
-        if self.targets is not None:
-            self.targets = list(compress(self.targets, keep))
-        else:  # a target was gone: with its row removed, the C-level write may come back
-            self.targets = write_targets(self.refs, self.strong)
+        self.targets = kept_targets(self.targets, keep, self.refs, self.strong)
 
     def _views(self, blocks: dict[str, Any], n: int) -> None:
         self.a, self.b = blocks["a"][:n], blocks["b"][:n]

@@ -44,7 +44,7 @@ import numpy as np
 
 from tweenlib.interpolate import Prepared
 from tweenlib.interpolate.prepared import is_numeric, rows_stream
-from tweenlib.tween._lean import batchable, call, consume, write_targets
+from tweenlib.tween._lean import appended_targets, batchable, call, consume, kept_targets
 from tweenlib.tween._rowset import Broken, Group, RowSet
 from tweenlib.tween.columns import Column
 from tweenlib.tween.props import RowsForm, writer_rows
@@ -156,9 +156,7 @@ class _Group(Group[TypedRow]):
         self.refs += refs
         if self.names is not None:
             self.names += [r.parts[0] for r in rows]
-        if self.targets is not None:
-            more = write_targets(refs, self.strong)
-            self.targets = None if more is None else self.targets + more
+        self.targets = appended_targets(self.targets, refs, self.strong)
 
     def _compress(self, keep: list[bool]) -> None:
         self.rows = list(compress(self.rows, keep))
@@ -166,10 +164,7 @@ class _Group(Group[TypedRow]):
         self.refs = list(compress(self.refs, keep))
         if self.names is not None:
             self.names = list(compress(self.names, keep))
-        if self.targets is not None:
-            self.targets = list(compress(self.targets, keep))
-        else:  # a target was gone: with its row removed, the C-level write may come back
-            self.targets = write_targets(self.refs, self.strong)
+        self.targets = kept_targets(self.targets, keep, self.refs, self.strong)
 
     def _views(self, blocks: dict[str, Any], n: int) -> None:
         self.start, self.end = blocks["start"][:, :n], blocks["end"][:, :n]
