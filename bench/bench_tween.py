@@ -139,6 +139,65 @@ def _noop() -> None:
     pass
 
 
+#: Churn: each frame this many tweens start (durations 0.5–1.5 s), on objects taken in
+#: turn from a pool three times the steady count, so a target's last tween is over.
+CHURN_STARTS = N // 60
+CHURN_POOL = 3 * N
+
+
+def _churn_rows() -> list[list[object]]:
+    """About N tweens running, CHURN_STARTS starting and as many ending every frame: the
+    Tweener (its rows join and leave the lean groups) against the hand loop that drops
+    finished records and appends new ones. Each timed frame includes starting the new
+    tweens, on both sides."""
+    rng = random.Random(3)
+    plan = [(rng.uniform(-500.0, 500.0), rng.uniform(0.5, 1.5)) for _ in range(CHURN_POOL)]
+    objs = [Obj(0.0) for _ in range(CHURN_POOL)]
+    tweener = Tweener()
+    ours_next = [0]
+
+    def ours() -> None:
+        tweener.update(DT)
+        k = ours_next[0]
+        for j in range(k, k + CHURN_STARTS):
+            end, duration = plan[j % CHURN_POOL]
+            tweener.to(objs[j % CHURN_POOL], {"x": end}, duration, ease="in_out_cubic")
+        ours_next[0] = k + CHURN_STARTS
+
+    hobjs = [Obj(0.0) for _ in range(CHURN_POOL)]
+    recs: list[_Rec] = []
+    hand_next = [0]
+    ease = pytweening.easeInOutCubic
+
+    def by_hand() -> None:
+        alive = []
+        for r in recs:
+            r.elapsed += DT
+            if r.elapsed >= r.duration:
+                r.obj.x = r.start + r.change  # its end; the record is dropped
+                continue
+            r.obj.x = r.start + r.change * ease(r.elapsed / r.duration)
+            alive.append(r)
+        k = hand_next[0]
+        for j in range(k, k + CHURN_STARTS):
+            end, duration = plan[j % CHURN_POOL]
+            o = hobjs[j % CHURN_POOL]
+            alive.append(_Rec(o, o.x, end, duration))
+        recs[:] = alive
+        hand_next[0] = k + CHURN_STARTS
+
+    for _ in range(120):  # to the steady mix of ages (longest tween 1.5 s = 90 frames)
+        ours()
+        by_hand()
+    live = len(tweener)
+    t_ours, t_hand = interleaved(ours, by_hand)
+    return [
+        [f"Tweener under churn: ~{live:,} running, {CHURN_STARTS} start and end a frame",
+         ns(t_ours / live), "pytweening loop of records, the same churn", ns(t_hand / live),
+         ratio(t_ours, t_hand)],
+    ]  # fmt: skip
+
+
 def _follow_rows() -> list[list[object]]:
     objs, goals = _targets(2)
     tweener = Tweener()
@@ -166,16 +225,18 @@ def _follow_rows() -> list[list[object]]:
 def run() -> str:
     """The table as Markdown (per-object times in ns, ratio ours / theirs)."""
     header = ["ours", "ns / object", "peer", "ns / object", "ratio"]
-    rows = _tween_rows() + _follow_rows()
+    rows = _tween_rows() + _churn_rows() + _follow_rows()
     return (
         f"Per frame, {N:,} objects, dt = 1/60 s; the least of 3 interleaved rounds of "
         "medians of 5 repeats.\n\n"
         + table(header, rows)
         + "\n\nGoal: the first two rows ≤ 1.0 while keeping the guarantees (exact compensated "
         "clock, exact ends, callbacks, overwrite, weak targets; the peers keep none). From "
-        "256 float tweens the Tweener takes the batch lean path (numpy for time, ease and "
-        "blend; a C-level setattr loop); below that, the scalar lean path (pure Python, the "
-        "third row). Tweens with on_update (fourth row: it includes calling 10,000 callbacks), "
+        "64 float tweens of one easing the Tweener takes the batch lean path (numpy for time, "
+        "ease and blend; a C-level setattr loop); below that, the scalar lean path (pure "
+        "Python, the third row). Under churn, each frame includes starting the new tweens "
+        "(`tweener.to` on one side, a new record on the other), per running tween. Tweens "
+        "with on_update (fourth row: it includes calling 10,000 callbacks), "
         "repeats, dotted paths or non-float values take the general path."
     )
 

@@ -59,7 +59,7 @@ from typing import Any, TypeVar, overload
 import numpy as np
 
 from tweenlib._validate import finite_array
-from tweenlib.interpolate.prepared_color import COLOR_BLOCK, prepare_color
+from tweenlib.interpolate.prepared_color import COLOR_BLOCK, PreparedColor, prepare_color
 from tweenlib.interpolate.protocol import (
     BuildsRows,
     Components,
@@ -218,8 +218,9 @@ def _prepare_sequence(a: Any, b: Any) -> Prepared[Any]:
 def _by_interpolator(fn: Any, a: Any, b: Any) -> Prepared[Any]:
     prep = getattr(fn, "prepare", None)
     if callable(prep):
-        out = prep(a, b)
-        if not isinstance(out, Prepared):
+        out: Prepared[Any] = prep(a, b)
+        # (the library's own kinds need no protocol check, which costs ~15 µs on 3.11)
+        if type(out) not in _OWN_KINDS and not isinstance(out, Prepared):
             raise TypeError(
                 f"interpolator {fn!r}: prepare(a, b) must return a Prepared (at, from_columns, "
                 f"width, start_columns, end_columns), got {out!r}"
@@ -298,6 +299,9 @@ def with_prepare(
 #: those whose values are the columns as numbers.
 _SEQUENCE_ROWS: dict[Any, RowsBuilder] = {tuple: _sequence_rows(tuple), list: _sequence_rows(list)}
 _NUMERIC_ROWS = frozenset((_number_rows, *_SEQUENCE_ROWS.values()))
+
+#: The prepared kinds this library makes: they are Prepared by construction.
+_OWN_KINDS = frozenset((_Number, _Call, _Array, Components, PreparedColor))
 
 with_prepare(lerp_number, _Number)
 with_prepare(lerp_sequence, _prepare_sequence)
