@@ -1261,12 +1261,11 @@ def test_lean_path_in_a_tweener_equals_the_general_path(cfg: dict[str, Any], dts
         assert len(tw_f) == len(tw_g)
 
 
-def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
-    """After its first frame a running follower skips the engine's general _sync; a
-    control sends the next frame the general way, and the end goes through it."""
+def _count_general_frames(monkeypatch: pytest.MonkeyPatch) -> list[Any]:
+    """The animations each general-path frame (the engine's ``_sync``) runs, in order."""
     from tweenlib.tween.animation import Animation
 
-    general = []
+    general: list[Any] = []
     real_sync = Animation._sync
 
     def counting(self: Any, sink: Any) -> float:
@@ -1274,6 +1273,13 @@ def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
         return real_sync(self, sink)
 
     monkeypatch.setattr(Animation, "_sync", counting)
+    return general
+
+
+def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
+    """After its first frame a running follower skips the engine's general _sync; a
+    control sends the next frame the general way, and the end goes through it."""
+    general = _count_general_frames(monkeypatch)
     s = Sprite()
     f = PathFollower(LEAN_PATHS["open"], speed=50.0, target=s, rotate=True)
     for _ in range(5):
@@ -1292,16 +1298,7 @@ def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
 def test_frame_policy_general_keeps_frames_on_the_general_path(monkeypatch: pytest.MonkeyPatch):
     """``frame_policy="general"``: every frame through the engine's general _sync, and the path
     called through its public methods (no scalar evaluator); a bad policy is refused."""
-    from tweenlib.tween.animation import Animation
-
-    general = []
-    real_sync = Animation._sync
-
-    def counting(self: Any, sink: Any) -> float:
-        general.append(self)
-        return real_sync(self, sink)
-
-    monkeypatch.setattr(Animation, "_sync", counting)
+    general = _count_general_frames(monkeypatch)
     from tweenlib.curves import LinearBezier
 
     path = LinearBezier((0.0, 0.0), (4.0, 0.0))

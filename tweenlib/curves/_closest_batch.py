@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from tweenlib.curves._closest_grid import PieceGrid
+from tweenlib.curves._closest_grid import IntArray, PieceGrid
 from tweenlib.curves._closest_pieces import (
     MAX_ITER,
     NEWTON_TOL,
@@ -252,6 +252,20 @@ def _converged_rows(step: FloatArray, prev: FloatArray, u: FloatArray) -> Any:
     return (np.abs(step) <= tol) | ((prev != 0.0) & (np.abs(step) ** 3 <= tol * prev * prev))
 
 
+def _rows_of(
+    keep: IntArray,
+    pos: IntArray,
+    x: FloatArray,
+    lo: FloatArray,
+    hi: FloatArray,
+    coef: FloatArray,
+    q: FloatArray,
+) -> tuple[Any, ...]:
+    """The Newton state of the rows ``keep`` only (``take`` for the 2-D blocks: several
+    times cheaper than fancy indexing of ``(m, k)`` rows here)."""
+    return pos[keep], x[keep], lo[keep], hi[keep], coef.take(keep, axis=0), q.take(keep, axis=0)
+
+
 def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray, ...]:
     """:func:`~tweenlib.curves._closest.fg_fn` on rows: ``coef`` ``(m, k1, dim)``, ``u``
     ``(m,)``, ``q`` ``(m, dim)``.
@@ -310,26 +324,12 @@ def _convex_rows(
         nxt = np.where(newton, nxt, 0.5 * (lo + hi))
         live = np.flatnonzero((g != 0.0) & (nxt != x))
         step = (nxt - x)[live]
-        pos, x, lo, hi, ca, qa = (
-            pos[live],
-            nxt[live],
-            lo[live],
-            hi[live],
-            ca.take(live, axis=0),
-            qa.take(live, axis=0),
-        )
+        pos, x, lo, hi, ca, qa = _rows_of(live, pos, nxt, lo, hi, ca, qa)
         fx, g, gp = _fg_rows(ca, x, qa)
         u[pos], f[pos] = x, fx
         going = np.flatnonzero(~_converged_rows(step, prev[live], x))
         prev = np.where(newton[live], step, 0.0)[going]
-        pos, x, lo, hi, ca, qa = (
-            pos[going],
-            x[going],
-            lo[going],
-            hi[going],
-            ca.take(going, axis=0),
-            qa.take(going, axis=0),
-        )
+        pos, x, lo, hi, ca, qa = _rows_of(going, pos, x, lo, hi, ca, qa)
         g, gp = g[going], gp[going]
     for end in (a, b):  # as in the scalar path's _convex: a stop at an end
         close = np.flatnonzero(np.abs(u - end) <= SNAP * (b - a))
