@@ -50,8 +50,11 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Sequence
 from functools import lru_cache
 from typing import Any
+
+import numpy as np
 
 from tweenlib.curves._closest_batch import closest_batch
 from tweenlib.curves._closest_grid import PieceGrid
@@ -87,6 +90,8 @@ _WIDTH = 1.0 / PIECES
 _CURV = float(PIECES * PIECES)
 #: A generated evaluator: (flat coefficients, u, q) -> (f, g, g').
 FgFn = Any
+#: A generated evaluator: (piece row, e_0, ..., e_(dim−1)) -> the β_j.
+BetaFn = Any
 
 
 @lru_cache(maxsize=32)
@@ -134,6 +139,28 @@ def fg_fn(deg: int, dim: int) -> FgFn:
     return namespace["_fg"]
 
 
+@lru_cache(maxsize=32)
+def beta_fn(terms: int, dim: int) -> BetaFn:
+    """The Bernstein coefficients ``β_j = α_j − e·π_j`` of ``g'`` on a piece, for a query
+    at ``e = q − c`` from its centre, from the piece's row ``(α_0, π_0, α_1, π_1, ...)``
+    (each ``π_j`` its ``dim`` coordinates), pure Python and unrolled (a comprehension
+    costs twice this on the scalar path).
+
+    >>> beta_fn(2, 2)((1.0, 0.5, 0.0, 2.0, 1.0, 1.0), 2.0, -1.0)  # 1 − 2·0.5, 2 − 2 + 1
+    (0.0, 1.0)
+    """
+    width = dim + 1
+    args = ", ".join(f"e{d}" for d in range(dim))
+    terms_src = [
+        f"r[{j * width}]" + "".join(f" - e{d} * r[{j * width + 1 + d}]" for d in range(dim))
+        for j in range(terms)
+    ]
+    source = f"def _beta(r, {args}):\n    return ({', '.join(terms_src)},)\n"
+    namespace: dict[str, Any] = {}
+    exec(source, namespace)  # trusted source: built above from integers
+    return namespace["_beta"]
+
+
 class ClosestIndex:
     """The pieces of one piecewise polynomial (:class:`~._closest_pieces.Pieces`), their
     scalar-path copies as Python numbers, and the grid once built."""
@@ -141,6 +168,7 @@ class ClosestIndex:
     __slots__ = (
         "_asked",
         "_asked_batch",
+        "_beta",
         "_chords",
         "_complex",
         "_fg",
@@ -181,14 +209,22 @@ class ClosestIndex:
         self._grid: PieceGrid | None = None
         self._asked_batch = 0  # batch queries before the grid is built
         self._fg = fg_fn(poly.deg, dim)
+        self._beta = beta_fn(p.alpha.shape[1], dim)
         self._flat = poly.flats[0]
         self._rows = list(
             zip(
                 p.seg.tolist(),
                 p.start.tolist(),
                 p.centres.tolist(),
-                p.alpha.tolist(),
-                [tuple(map(tuple, pk)) for pk in p.pi.transpose(0, 2, 1).tolist()],
+                # (α_j, π_j) a term, the row beta_fn reads
+                list(
+                    map(
+                        tuple,
+                        np.concatenate([p.alpha[:, :, None], p.pi], axis=2)
+                        .reshape(p.alpha.shape[0], -1)
+                        .tolist(),
+                    )
+                ),
                 p.speed.tolist(),
                 strict=True,
             )
@@ -201,25 +237,26 @@ class ClosestIndex:
         Pure Python: the pieces listed for ``q``'s grid cell (2-D) or those of the segments
         near it, nearest lower bound first, until the bounds pass the best point found."""
         plane = self._complex
-        near = self._cell(q) if plane else None
-        if near is None:
-            near = self._near_segments(q)
-        # (the loop below stops at the first lower bound past the best point: no filter)
+        # (lower bound, piece) nearest first: the loop below stops at the first bound past
+        # the best point. A grid cell lists them so, bounded over the whole cell; else they
+        # are the query's own, sorted here.
+        cands = self._cell(q) if plane else None
         if plane:  # 2-D: centres as x + iy, distances by one abs
             x, y = q[0], q[1]
             z = complex(x, y)
-            cands = sorted([(abs(z - c) - r, k) for c, r, k in near])
+            if cands is None:
+                cands = sorted([(abs(z - c) - r, k) for c, r, k in self._near_segments(q)])
         else:
-            cands = sorted([(math.dist(q, c) - r, k) for c, r, k in near])
+            cands = sorted([(math.dist(q, c) - r, k) for c, r, k in self._near_segments(q)])
         best = (math.inf, 0, 0.0)  # (f, segment, u)
         level = math.inf  # best[0] with the prune's slack
-        chords, rows, piece = self._chords, self._rows, self._piece
+        chords, rows, piece, beta_of = self._chords, self._rows, self._piece, self._beta
         for low, k in cands:
             if low > 0.0 and low * low > level:
                 break
-            seg, a, c, alpha, pi, speed = rows[k]
+            seg, a, c, terms, speed = rows[k]
             if plane:
-                if level < math.inf:  # the capsule about the chord, a tighter lower bound
+                if level < math.inf:  # the capsule about the chord: the query's own bound
                     start, chord, inv, fat = chords[k]  # type: ignore[index]
                     w = z - start
                     t = (w.real * chord.real + w.imag * chord.imag) * inv
@@ -227,16 +264,9 @@ class ClosestIndex:
                     gap = abs(w - t * chord) - fat
                     if gap > 0.0 and gap * gap > level:
                         continue
-                e0, e1 = x - c[0], y - c[1]
-                px, py = pi
-                # (rows of one length by construction: strict= costs on the hot path)
-                beta = [al - e0 * u - e1 * v for al, u, v in zip(alpha, px, py)]  # noqa: B905
+                beta = beta_of(terms, x - c[0], y - c[1])
             else:
-                e = [u - v for u, v in zip(q, c, strict=True)]
-                beta = [
-                    al - sum(u * v for u, v in zip(e, p, strict=True))
-                    for al, p in zip(alpha, zip(*pi, strict=True), strict=True)
-                ]
+                beta = beta_of(terms, *[u - v for u, v in zip(q, c, strict=True)])
             best = piece(q, seg, a, _WIDTH, beta, speed, 0, best)
             level = best[0] * (1.0 + 1e-12)
         f, seg, u = best
@@ -262,9 +292,10 @@ class ClosestIndex:
             for k in range(i * PIECES, i * PIECES + PIECES)
         ]
 
-    def _cell(self, q: tuple[float, ...]) -> list[PieceInfo] | None:
-        """The pieces listed for ``q``'s cell of the grid (:mod:`._closest_grid`, built at
-        the ``GRID_AFTER``-th scalar query), or None outside it (or before)."""
+    def _cell(self, q: tuple[float, ...]) -> list[tuple[float, int]] | None:
+        """``(lower bound, piece)`` listed for ``q``'s cell of the grid
+        (:mod:`._closest_grid`, built at the ``GRID_AFTER``-th scalar query), nearest
+        first, or None outside it (or before)."""
         if self._grid is None:  # built once the curve has been asked often enough
             self._asked += 1
             if self._asked < GRID_AFTER:
@@ -280,7 +311,7 @@ class ClosestIndex:
 
     def _build_grid(self) -> PieceGrid:
         p = self._p
-        return PieceGrid(p.centres, p.radii, p.caps, self._piece_info)
+        return PieceGrid(p.centres, p.radii, p.caps)
 
     def _piece(
         self,
@@ -288,7 +319,7 @@ class ClosestIndex:
         seg: int,
         a: float,
         h: float,
-        beta: list[float],
+        beta: Sequence[float],
         speed: float,
         depth: int,
         best: tuple[float, int, float],
@@ -346,7 +377,13 @@ class ClosestIndex:
         return closest_batch(self._p, Q, self._grid, self.solve_piece)
 
     def solve_piece(
-        self, q: tuple[float, ...], seg: int, a: float, h: float, beta: list[float], speed: float
+        self,
+        q: tuple[float, ...],
+        seg: int,
+        a: float,
+        h: float,
+        beta: Sequence[float],
+        speed: float,
     ) -> tuple[float, int, float]:
         """``(f, segment, u)`` minimising ``f`` over ``[a, a + h]`` of segment ``seg`` alone,
         by the scalar path's halving (what the batch path leaves it)."""
@@ -411,7 +448,7 @@ def _convex(
     return f, u
 
 
-def _halves(beta: list[float]) -> tuple[list[float], list[float]]:
+def _halves(beta: Sequence[float]) -> tuple[list[float], list[float]]:
     """Bernstein coefficients of the two halves (de Casteljau at 1/2)."""
     left, right = [beta[0]], [beta[-1]]
     row = beta

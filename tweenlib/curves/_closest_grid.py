@@ -11,9 +11,10 @@ cannot hold it. The pass over every cell and piece is made on a coarse grid of a
 its pieces (``LEVELS`` times over, while a level tests at most ``REFINE_WORK`` pairs), with
 ``U`` from those pieces' points and a second lower bound from their capsules. Half-sides
 and the comparison carry slack for the rounding of the cell centres and of the cell a
-query is sent to. The lists are kept twice: as Python lists of the scalar path's piece
-records, and as flat arrays (``starts``, ``pieces``: cell
-``c`` lists ``pieces[starts[c]:starts[c + 1]]``) from which the batch path gathers its pairs.
+query is sent to. The lists are kept twice: as Python lists of ``(lower bound, piece)``
+for the scalar path (the bound over the whole cell, nearest first), and as flat arrays
+(``starts``, ``pieces``: cell ``c`` lists ``pieces[starts[c]:starts[c + 1]]``, in the same
+order) from which the batch path gathers its pairs.
 """
 
 from __future__ import annotations
@@ -56,11 +57,10 @@ class PieceGrid:
         centres: FloatArray,
         radii: FloatArray,
         caps: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-        records: list[Any],
     ) -> None:
         """From the pieces' centres and radii, their capsules ``caps`` (``(start, chord,
         1/|chord|², fat)``, :class:`~._closest_pieces.Pieces`; centres and first points are
-        the curve points of the upper bounds) and the scalar path's record of each piece."""
+        the curve points of the upper bounds)."""
         ends = centres + caps[0]
         samples = np.concatenate([centres, ends])
         C, R = centres, radii
@@ -77,7 +77,7 @@ class PieceGrid:
         scale = float(np.abs(origin).max()) + 2.0 * size
         half = 0.5 * width * (1.0 + 1e-9) + 8.0 * EPS * scale
         slack = 1e-9 * width + 8.0 * EPS * scale
-        cell_of, piece_of = [], []
+        cell_of, piece_of, low_of = [], [], []
         step = max(1, CHUNK // max(C.shape[0], samples.shape[0]))
         for first in range(0, X.shape[0], step):
             Xc = X[first : first + step]
@@ -93,23 +93,30 @@ class PieceGrid:
             c, k = np.nonzero(lb <= (ub * (1.0 + 1e-9) + slack)[:, None])
             cell_of.append(c + first)
             piece_of.append(k)
+            low_of.append(lb[c, k])
         cell_ids, piece_ids = np.concatenate(cell_of), np.concatenate(piece_of)
+        lows = np.concatenate(low_of)
         # (np.nonzero gives cells ascending, each cell's pieces ascending)
         for _ in range(LEVELS):
             if cell_ids.size * REFINE * REFINE > REFINE_WORK:  # bounded: about 0.1 s
                 break
-            n, width, cell_ids, piece_ids = _refine(
+            n, width, cell_ids, piece_ids, lows = _refine(
                 (n, width, origin, cell_ids, piece_ids), (C, R, ends), caps, (EPS * scale, REFINE)
             )
+        # each cell's pieces nearest lower bound first: the scalar path walks them in this
+        # order and stops at the first bound past its best point (no sort a query)
+        order = np.lexsort((lows, cell_ids))
+        cell_ids, piece_ids, lows = cell_ids[order], piece_ids[order], lows[order]
         starts = np.searchsorted(cell_ids, np.arange(n * n + 1))
         self.pieces: IntArray = np.ascontiguousarray(piece_ids, dtype=np.intp)
         self.starts: IntArray = starts.astype(np.intp)
-        listed = [records[j] for j in self.pieces.tolist()]
+        listed = list(zip(lows.tolist(), self.pieces.tolist(), strict=True))
         self.cells = [listed[i:j] for i, j in itertools.pairwise(starts.tolist())]
         self.x0, self.y0, self.inv, self.n = float(origin[0]), float(origin[1]), 1.0 / width, n
 
     def cell(self, q: tuple[float, ...]) -> list[Any] | None:
-        """The records listed for ``q``'s cell, or None outside the grid (pure Python)."""
+        """``(lower bound, piece)`` listed for ``q``'s cell, nearest first, or None outside
+        the grid (pure Python)."""
         i, j = (q[0] - self.x0) * self.inv, (q[1] - self.y0) * self.inv
         n = self.n
         if 0.0 <= i < n and 0.0 <= j < n:
@@ -141,14 +148,15 @@ def _refine(
     pieces: tuple[FloatArray, FloatArray, FloatArray],
     caps: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
     rounding: tuple[float, int],
-) -> tuple[int, float, IntArray, IntArray]:
+) -> tuple[int, float, IntArray, IntArray, FloatArray]:
     """Each cell of ``grid`` = ``(n, width, origin, cell_ids, piece_ids)`` cut into
     ``r × r`` cells (``rounding`` = ``(eps × the coordinates' size, r)``), each testing
     only its parent's pieces (``(centres, radii, ends)``): the same bounds as the coarse
     pass, the upper one from the parent's pieces' centres and ends, and a second lower one
     from the pieces' capsules ``caps`` (the distance from the cell's centre to the chord,
     less the capsule's ``fat`` and the half-diagonal). Returns the fine grid's
-    ``(n, width, cell_ids, piece_ids)``, cells ascending, each cell's pieces ascending.
+    ``(n, width, cell_ids, piece_ids, lows)``, cells ascending, each cell's pieces
+    ascending, ``lows`` each pair's lower bound of the piece's distance from the cell.
     The pairs are taken ``CHUNK / r²`` at a time, whole parent cells (a fine cell's pieces
     are all its parent's), which bounds the temporaries."""
     n, width, origin, cell_ids, piece_ids = grid
@@ -166,8 +174,9 @@ def _refine(
     ]
     fid = np.concatenate([o[0] for o in out])
     pk = np.concatenate([o[1] for o in out])
+    low = np.concatenate([o[2] for o in out])
     order = np.argsort(fid, kind="stable")  # (each fine cell's pairs are in one chunk)
-    return fine, fw, fid[order], pk[order]
+    return fine, fw, fid[order], pk[order], low[order]
 
 
 def _refine_pairs(
@@ -177,11 +186,11 @@ def _refine_pairs(
     r: int,
     cell_ids: IntArray,
     piece_ids: IntArray,
-) -> tuple[IntArray, IntArray]:
+) -> tuple[IntArray, IntArray, FloatArray]:
     """The fine ``(cell, piece)`` pairs kept from the parent pairs given (whole parent
     cells): :func:`_refine`'s tests, ``bounds`` = ``(fine n, fine width, origin, half
     side, slack)``, ``table`` a row a piece: centre, end, radius, capsule start, chord,
-    1/|chord|², fat (one gather a pair)."""
+    1/|chord|², fat (one gather a pair); with each kept pair's lower bound."""
     fine, fw, origin, half, slack = bounds
     ci, cj = np.divmod(cell_ids, n)
     di, dj = np.divmod(np.arange(r * r), r)
@@ -212,4 +221,4 @@ def _refine_pairs(
     wy -= t * chy
     np.maximum(low, np.sqrt(wx * wx + wy * wy) - fat - half * math.sqrt(2.0), out=low)
     keep = low <= ub * (1.0 + 1e-9) + slack
-    return fid[keep], pk[keep]
+    return fid[keep], pk[keep], low[keep]
