@@ -31,10 +31,12 @@ All ``β_j < 0``: concave, the minimum is an end. Otherwise (``q`` near the piec
 ``β`` is split in half by de Casteljau's algorithm, exactly, and each half tested again,
 down to ``MAX_DEPTH`` halvings, where the ends and the centre stand for it.
 
-The scalar path is pure Python with one generated evaluator of ``(f, g, g')``. In 2-D its
-candidate pieces come from a grid over the curve's box (built with numpy once the curve
-has answered ``GRID_AFTER`` scalar queries): each cell lists the pieces that can hold the
-nearest point of a query anywhere in it. Outside the grid, before it, and in other dimensions
+The scalar path is pure Python with generated, unrolled evaluators of ``(f, g, g')``, of
+``f`` alone (Newton's last point: whether a step converges is known before its point is
+evaluated) and of the ``β_j``. In 2-D its candidate pieces come from a grid over the
+curve's box (built with numpy once the curve has answered ``GRID_AFTER`` scalar queries):
+each cell lists the pieces that can hold the nearest point of a query anywhere in it,
+nearest lower bound over the cell first, so a query walks the list without sorting it. Outside the grid, before it, and in other dimensions
 they come from the segments' circles (centre ``P(1/2)``, radius to the farthest control
 point). Each piece also has a capsule: the hull of its control points lies within
 ``fat`` of the chord from the first to the last, so ``dist(q, chord) − fat`` is a second,
@@ -90,6 +92,8 @@ _WIDTH = 1.0 / PIECES
 _CURV = float(PIECES * PIECES)
 #: A generated evaluator: (flat coefficients, u, q) -> (f, g, g').
 FgFn = Any
+#: A generated evaluator: (flat coefficients, u, q) -> f.
+FFn = Any
 #: A generated evaluator: (piece row, e_0, ..., e_(dim−1)) -> the β_j.
 BetaFn = Any
 
@@ -140,6 +144,36 @@ def fg_fn(deg: int, dim: int) -> FgFn:
 
 
 @lru_cache(maxsize=32)
+def f_fn(deg: int, dim: int) -> FFn:
+    """``f = |P(u) − q|²`` alone, pure Python: the ``f`` of :func:`fg_fn` bit for bit (the
+    same Horner steps for ``P``) at a third of its work, for a point where ``g`` and
+    ``g'`` are not needed (Newton's last, an end).
+
+    >>> f_fn(3, 1)((1.0, -2.0, 0.5, 3.0), 0.5, (0.0,))  # fg_fn's example: the same f
+    0.25
+    >>> import random
+    >>> rng = random.Random(7)
+    >>> def case(deg, dim):
+    ...     c = tuple(rng.uniform(-1e3, 1e3) for _ in range((deg + 1) * dim))
+    ...     return c, rng.random(), tuple(rng.uniform(-1e3, 1e3) for _ in range(dim))
+    >>> all(f_fn(deg, dim)(*x) == fg_fn(deg, dim)(*x)[0]
+    ...     for deg in range(6) for dim in (1, 2, 3) for x in [case(deg, dim) for _ in range(50)])
+    True
+    """
+    k1 = deg + 1
+    lines = ["def _f(c, u, q):"]
+    for d in range(dim):
+        top = d * k1 + deg
+        lines.append(f"    p{d} = c[{top}]")
+        lines += [f"    p{d} = p{d} * u + c[{d * k1 + k}]" for k in range(deg - 1, -1, -1)]
+        lines.append(f"    e{d} = p{d} - q[{d}]")
+    lines.append(f"    return {' + '.join(f'e{d} * e{d}' for d in range(dim))}")
+    namespace: dict[str, Any] = {}
+    exec("\n".join(lines) + "\n", namespace)  # trusted source: built above from integers
+    return namespace["_f"]
+
+
+@lru_cache(maxsize=32)
 def beta_fn(terms: int, dim: int) -> BetaFn:
     """The Bernstein coefficients ``β_j = α_j − e·π_j`` of ``g'`` on a piece, for a query
     at ``e = q − c`` from its centre, from the piece's row ``(α_0, π_0, α_1, π_1, ...)``
@@ -171,6 +205,7 @@ class ClosestIndex:
         "_beta",
         "_chords",
         "_complex",
+        "_f",
         "_fg",
         "_flat",
         "_grid",
@@ -209,6 +244,7 @@ class ClosestIndex:
         self._grid: PieceGrid | None = None
         self._asked_batch = 0  # batch queries before the grid is built
         self._fg = fg_fn(poly.deg, dim)
+        self._f = f_fn(poly.deg, dim)
         self._beta = beta_fn(p.alpha.shape[1], dim)
         self._flat = poly.flats[0]
         self._rows = list(
@@ -327,7 +363,7 @@ class ClosestIndex:
         """The best of ``best`` and the minimum over ``[a, a + h]`` of segment ``seg``:
         ``beta`` holds the Bernstein coefficients of ``g'`` there and ``speed`` bounds
         ``|dP/dw|`` in the units of the width (module docstring)."""
-        fg, flat = self._fg, self._flat[seg]
+        fg, fv, flat = self._fg, self._f, self._flat[seg]
         b = a + h
         low = min(beta)
         if low > 0.0:  # convex: the centre, then Newton unless the parabola bound is past
@@ -336,30 +372,30 @@ class ClosestIndex:
             least = best[0]
             if f <= least:  # (_better inline where it is not a tie: the hot path)
                 best = (f, seg, um) if f < least else _better(best, (f, seg, um))
-                least = f
-            if parabola_bound(f, g, low * _CURV, 0.5 * h) > prune_level(least, f):
+                least = f  # (then the bound, at most f, cannot pass: not tested)
+            elif parabola_bound(f, g, low * _CURV, 0.5 * h) > prune_level(least, f):
                 return best
-            f, u = _convex(fg, flat, q, a, b, um, f, g, gp)
+            f, u = _convex((fg, fv), flat, q, a, b, um, f, g, gp)
             if f <= least:
                 best = (f, seg, u) if f < least else _better(best, (f, seg, u))
             return best
         if max(beta) < 0.0:  # concave: an end
-            best = _better(best, (fg(flat, a, q)[0], seg, a))
-            return _better(best, (fg(flat, b, q)[0], seg, b))
+            best = _better(best, (fv(flat, a, q), seg, a))
+            return _better(best, (fv(flat, b, q), seg, b))
         # Near the evolute: halve, keeping the centre as a candidate and skipping a half
         # whose points are all farther than the best one (|P − P(mid)| <= speed / 2).
         mid = a + 0.5 * h
-        fm = fg(flat, mid, q)[0]
+        fm = fv(flat, mid, q)
         best = _better(best, (fm, seg, mid))
         if depth == 0:  # the ends too: where g' vanishes at an end (a stop) halving
             for end in (a, b):  # approaches it only to 2^-depth
-                best = _better(best, (fg(flat, end, q)[0], seg, end))
+                best = _better(best, (fv(flat, end, q), seg, end))
         reach = 0.5 * speed
         if depth >= MAX_DEPTH or reach <= 1e-13 * math.sqrt(fm):
             return best
         left, right = _halves(beta)
         for start, half in ((a, left), (mid, right)):
-            centre = fg(flat, start + 0.25 * h, q)[0]
+            centre = fv(flat, start + 0.25 * h, q)
             gap = math.sqrt(centre) - 0.25 * speed
             if gap <= 0.0 or gap * gap <= best[0]:
                 best = self._piece(q, seg, start, 0.5 * h, half, 0.5 * speed, depth + 1, best)
@@ -391,7 +427,7 @@ class ClosestIndex:
 
 
 def _convex(
-    fg: FgFn,
+    evaluators: tuple[FgFn, FFn],
     flat: tuple[float, ...],
     q: tuple[float, ...],
     a: float,
@@ -405,8 +441,10 @@ def _convex(
     middle on the bracket [a, b]; an end is evaluated only when a step would leave
     through it (``g`` increases, so ``g(a) >= 0`` or ``g(b) <= 0`` puts the minimum
     there), and a step that leaves the bracket ``g(lo) < 0 < g(hi)`` bisects;
-    ``(u, f, g, g')`` are at the middle; ``fg`` evaluates them on ``flat`` (one segment's
-    coefficients)."""
+    ``(u, f, g, g')`` are at the middle; ``evaluators`` = ``(fg, fv)`` evaluate them, or
+    ``f`` alone, on ``flat`` (one segment's coefficients). Whether a step converges is
+    known from it before its point is evaluated, so the last point costs ``f`` alone."""
+    fg, fv = evaluators
     lo, hi = a, b
     prev = 0.0  # the last step if it was Newton's, else 0
     for _ in range(MAX_ITER):
@@ -431,18 +469,19 @@ def _convex(
             break
         step = nxt - u
         u = nxt
-        f, g, gp = fg(flat, u, q)
         # :func:`_converged_rows` inline (u is in [0, 1], so its tolerance is constant)
         size = abs(step)
         if size <= NEWTON_TOL or (prev != 0.0 and size * size * size <= NEWTON_TOL * prev * prev):
+            f = fv(flat, u, q)
             break
+        f, g, gp = fg(flat, u, q)
         prev = step if newton else 0.0
     # At a stop (zero speed) g has a multiple root and rounds to 0 early: an end that
     # close is compared directly (one end at most: SNAP < 1/2).
     near = SNAP * (b - a)
     end = a if u - a <= near else b if b - u <= near else -1.0
     if end >= 0.0:
-        fe = fg(flat, end, q)[0]
+        fe = fv(flat, end, q)
         if fe <= f:
             return fe, end
     return f, u
