@@ -380,6 +380,23 @@ def test_a_property_that_cannot_be_written_is_refused_at_the_call(
     assert len(tweener) == 0
 
 
+def test_the_checks_a_tween_start_keeps_give_the_same_verdicts_again() -> None:
+    """Split paths and per-class writability verdicts are kept between tween starts: the
+    second and third starts refuse and accept exactly what the first did, a bad path too."""
+    tweener, box = Tweener(), Touchy(limit=10.0)
+    for _ in range(3):
+        with pytest.raises(ValueError, match=r"'x'.*cannot be written"):
+            tweener.to(ReadOnly(), {"x": 2.0}, 1.0)
+        with pytest.raises(ValueError, match=r"'x'.*cannot be written"):
+            tweener.to(Frozen(), {"x": 2.0}, 1.0)
+        with pytest.raises(ValueError, match="dotted identifiers"):
+            tweener.to(box, {"x.": 2.0}, 1.0)
+        with pytest.raises(TypeError, match="must be a str"):
+            tweener.to(box, {1: 2.0}, 1.0)
+        tweener.to(box, {"x": 1.0}, 1.0)
+    assert len(tweener) == 3
+
+
 def test_a_writable_property_and_slot_are_accepted() -> None:
     """Writable properties, slots and plain attributes pass the check untouched."""
 

@@ -36,16 +36,16 @@ The scalar path is pure Python with generated, unrolled evaluators of ``(f, g, g
 evaluated) and of the ``β_j``. In 2-D its candidate pieces come from a grid over the
 curve's box (built with numpy once the curve has answered ``GRID_AFTER`` scalar queries):
 each cell lists the pieces that can hold the nearest point of a query anywhere in it,
-nearest lower bound over the cell first, so a query walks the list without sorting it. Outside the grid, before it, and in other dimensions
-they come from the segments' circles (centre ``P(1/2)``, radius to the farthest control
-point). Each piece also has a capsule: the hull of its control points lies within
-``fat`` of the chord from the first to the last, so ``dist(q, chord) − fat`` is a second,
-tighter lower bound, tested before a piece is visited. The batch path
-(:mod:`tweenlib.curves._closest_batch`) runs the same tests and Newton steps on arrays of
-(query, piece) pairs, a block of queries at a time, taking its candidates from the same grid
-once the curve has answered ``GRID_AFTER_BATCH`` batch queries. The pieces' data and the
-bounds both paths test are in :mod:`tweenlib.curves._closest_pieces`, the grid in
-:mod:`tweenlib.curves._closest_grid`.
+nearest lower bound over the cell first, so a query walks the list without sorting it.
+Outside the grid, before it, and in other dimensions they come from the segments' circles
+(centre ``P(1/2)``, radius to the farthest control point), sorted for each query. Each
+piece also has a capsule: the hull of its control points lies within ``fat`` of the chord
+from the first to the last, so ``dist(q, chord) − fat`` is a second, tighter lower bound,
+tested before a piece is visited. The batch path (:mod:`tweenlib.curves._closest_batch`)
+runs the same tests and Newton steps on arrays of (query, piece) pairs, a block of queries
+at a time, taking its candidates from the same grid once the curve has answered
+``GRID_AFTER_BATCH`` batch queries. The pieces' data and the bounds both paths test are in
+:mod:`tweenlib.curves._closest_pieces`, the grid in :mod:`tweenlib.curves._closest_grid`.
 """
 
 from __future__ import annotations

@@ -19,6 +19,7 @@ pygame ``Sprite`` after ``kill()``; duck-typed, pygame is not imported), is *gon
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import re
@@ -51,12 +52,21 @@ __all__ = [
 _RELATIVE = re.compile(r"^\s*([+-])=\s*(\S.*)$")
 
 
+#: Paths split before (a game names a few paths many times: a tween start looks its up).
+_SPLIT: dict[str, tuple[str, ...]] = {}
+#: Paths kept in ``_SPLIT`` at most (it is emptied when full: paths made at run time).
+_SPLIT_MAX = 4096
+
+
 def split_path(path: Any) -> tuple[str, ...]:
     """``"a.b.c"`` -> ``("a", "b", "c")``; each part must be an identifier.
 
     >>> split_path("rect.center")
     ('rect', 'center')
     """
+    parts = _SPLIT.get(path) if type(path) is str else None
+    if parts is not None:
+        return parts
     if not isinstance(path, str):
         raise TypeError(f"property path must be a str, got {path!r}")
     parts = tuple(path.split("."))
@@ -64,6 +74,9 @@ def split_path(path: Any) -> tuple[str, ...]:
         raise ValueError(
             f"property path must be dotted identifiers like 'rect.center', got {path!r}"
         )
+    if len(_SPLIT) >= _SPLIT_MAX:
+        _SPLIT.clear()
+    _SPLIT[path] = parts
     return parts
 
 
@@ -111,23 +124,42 @@ def check_writable(target: object, path: str) -> tuple[tuple[str, ...], Any]:
 _MISSING = object()
 
 
+#: ``_writable`` verdicts that follow from the class alone, by (class, attribute name):
+#: weakly keyed, so a class made at run time is not kept alive by having been tweened.
+_CLASS_VERDICTS: weakref.WeakKeyDictionary[type, dict[str, bool]] = weakref.WeakKeyDictionary()
+
+
 def _writable(owner: Any, name: str) -> bool:
     """Whether ``owner.<name> = value`` can succeed, found without calling user code: a
     property by its setter; a slot or C attribute (a data descriptor) by writing back the
-    value it holds (no user code runs); otherwise by the instance having a ``__dict__``."""
+    value it holds (no user code runs); otherwise by the instance having a ``__dict__``.
+    Every verdict but the write-back's depends on the class alone and is kept per class
+    (a tween start asks it for every property)."""
     cls: Any = type(owner)
+    try:
+        return _CLASS_VERDICTS[cls][name]
+    except (KeyError, TypeError):  # (TypeError: a class that cannot be weakly referenced)
+        pass
     attr: Any = next((k.__dict__[name] for k in cls.__mro__ if name in k.__dict__), _MISSING)
-    if isinstance(attr, property):
-        return attr.fset is not None
     setter = getattr(type(attr), "__set__", None)
-    if isinstance(setter, types.FunctionType):
-        return True  # a descriptor written in Python: its own rules, not called here
-    if setter is not None:
+    if setter is not None and not isinstance(attr, property):
+        if isinstance(setter, types.FunctionType):
+            return True  # a descriptor written in Python: its own rules, not called here
         try:
             attr.__set__(owner, attr.__get__(owner, cls))  # a slot or C field: no user code
         except (AttributeError, TypeError):
             return False
         return True
+    verdict = _class_verdict(cls, attr, owner)
+    with contextlib.suppress(TypeError):  # (a class that cannot be weakly referenced)
+        _CLASS_VERDICTS.setdefault(cls, {})[name] = verdict
+    return verdict
+
+
+def _class_verdict(cls: Any, attr: Any, owner: Any) -> bool:
+    """:func:`_writable` for an attribute that is a property or not a descriptor."""
+    if isinstance(attr, property):
+        return attr.fset is not None
     params = getattr(cls, "__dataclass_params__", None)
     if dataclasses.is_dataclass(cls) and params is not None and params.frozen:
         return False
