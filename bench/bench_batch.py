@@ -31,8 +31,9 @@ import pytweening
 from bench._harness import interleaved, ns, per_call, ratio, table, us
 from tweenlib import easing
 from tweenlib.batch import Driven, TweenBatch
-from tweenlib.easing import kernel
+from tweenlib.easing import Easing, Kernel, kernel
 from tweenlib.tween import Tween, Tweener
+from tweenlib.typing import FloatArray
 
 N = 100_000
 N_OBJ = 10_000
@@ -179,7 +180,7 @@ def _churn(batch: TweenBatch, single: bool) -> Callable[[], object]:
     return churn
 
 
-def _ease_rows() -> list[list[object]]:
+def _ease_rows() -> list[list[str]]:
     """Each easing's cost per element on one group's slice (12,500 of 100,000): the public
     whole-array call, and the unchecked kernel the batch runs instead (into a buffer)."""
     p = np.random.default_rng(6).random(N // len(PENNER))
@@ -189,8 +190,17 @@ def _ease_rows() -> list[list[object]]:
         fn = easing.get(name)
         run = kernel(fn)
         label = f"`{name}`" + (" (the batch skips it)" if name == "linear" else "")
-        public = per_call(lambda fn=fn: fn(p), repeats=5) / p.size
-        unchecked = per_call(lambda run=run: run(p, out), repeats=5) / p.size
+
+        # Defs, not lambdas: the defaults bind this easing, and mypy cannot infer a lambda
+        # with defaults where a callable of no arguments is expected.
+        def public_call(fn: Easing = fn) -> FloatArray:
+            return fn(p)
+
+        def kernel_call(run: Kernel = run) -> None:
+            run(p, out)
+
+        public = per_call(public_call, repeats=5) / p.size
+        unchecked = per_call(kernel_call, repeats=5) / p.size
         rows.append([label, ns(public), ns(unchecked)])
     one = per_call(lambda: np.multiply(p, p, out=out), repeats=5) / p.size
     rows.append(["numpy `p * p` (one pass)", ns(one), ns(one)])

@@ -102,7 +102,10 @@ def _nurbs() -> str:
         return g
 
     kv = theirs().knotvector
-    ours = lambda: NURBS(P, w, 3, kv)  # noqa: E731
+
+    def ours() -> NURBS:
+        return NURBS(P, w, 3, kv)
+
     c, g = ours(), theirs()
     xs = rng.uniform(0.0, 1.0, 10_000)
     ss = c.spline_param(xs)

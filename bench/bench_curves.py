@@ -19,6 +19,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from bench._harness import per_call, ratio, table, us
 
@@ -428,13 +429,13 @@ def _fresh_length() -> str:
     build_o = per_call(lambda: CubicBezier(*ctrl[0]).length)
     build_t = per_call(lambda: bezier.Curve(np.asfortranarray(ctrl[0].T), degree=3).length)
 
-    def ref(c: Any) -> float:
+    def ref(c: npt.NDArray[np.float64]) -> float:
         d = 3.0 * np.diff(c, axis=0)
 
         def speed(u: float) -> float:
             return math.hypot(*(d[0] * (1 - u) ** 2 + 2 * d[1] * u * (1 - u) + d[2] * u * u))
 
-        return quad(speed, 0.0, 1.0, epsabs=0.0, epsrel=1e-13, limit=500)[0]
+        return float(quad(speed, 0.0, 1.0, epsabs=0.0, epsrel=1e-13, limit=500)[0])
 
     refs = [ref(c) for c in ctrl[:200]]
     err_o = max(abs(CubicBezier(*c).length - r) / r for c, r in zip(ctrl, refs, strict=False))

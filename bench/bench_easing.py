@@ -24,7 +24,9 @@ import pytweening
 
 from bench._harness import clock, ns, table, us
 from tweenlib import easing
+from tweenlib.easing import Easing
 from tweenlib.motion import Spring
+from tweenlib.typing import FloatArray
 
 #: (ours, pytweening's): every easing pytweening has. The goal: ratio ≤ 1.0 for each, except
 #: ``linear`` ≤ 1.3 (pytweening's is ``return n``: ours still checks the range).
@@ -178,15 +180,23 @@ def _batch_rows() -> tuple[list[list[str]], dict[str, float]]:
     rows, speedups = [], {}
     pytweening_ns.clear()
     for ours, theirs, floor_fn in BATCH:
-        f, g = getattr(easing, ours), getattr(pytweening, theirs)
+        f: Easing = getattr(easing, ours)
+        g: Callable[[float], float] = getattr(pytweening, theirs)
         np.testing.assert_allclose(f(t), floor_fn(t), atol=1e-12)  # same maths, or no table
+
+        # Defs, not lambdas: the defaults bind this row's functions, and mypy cannot infer a
+        # lambda with defaults where a callable of no arguments is expected.
+        def their_loop(g: Callable[[float], float] = g) -> list[float]:
+            return [g(x) for x in t_list]
+
+        def our_call(f: Easing = f) -> FloatArray:
+            return f(t)
+
+        def floor_call(h: Callable[[FloatArray], object] = floor_fn) -> object:
+            return h(t)
+
         (b, _, _, _), (a, q, _, _), (c, qc, _, _) = side_by_side(
-            [
-                lambda g=g: [g(x) for x in t_list],
-                lambda f=f: f(t),
-                lambda h=floor_fn: h(t),
-            ],
-            rounds=5,
+            [their_loop, our_call, floor_call], rounds=5
         )
         speedups[ours] = 1.0 / q
         pytweening_ns[ours] = b / N_BATCH * 1e9

@@ -223,7 +223,7 @@ def _median_ratio(ours: list[float], theirs: list[float]) -> str:
     return f"{statistics.median(rs):.3g} ({rs[0]:.3g}-{rs[-1]:.3g})"
 
 
-def _path_costs(path: CatmullRom) -> list[list[object]]:
+def _path_costs(path: CatmullRom) -> list[list[str]]:
     """Where a follower's time goes: the path calls one update makes, timed alone."""
     d, t = 0.37 * path.length, path.t_at_distance(0.37 * path.length)
     ds = np.linspace(0.0, path.length, 10_000)

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from bench._harness import interleaved, ratio, table, us
-from tweenlib.curves import CubicBezier, QuadraticBezier
+from tweenlib.curves import Bezier, CubicBezier, QuadraticBezier
 
 
-def _pairs() -> list[tuple[str, object, object]]:
+def _pairs() -> list[tuple[str, Bezier, Bezier]]:
     return [
         (
             "two cubics, 3 crossings",
@@ -34,11 +34,18 @@ def run() -> str:
 
     rows = []
     for name, a, b in _pairs():
-        pa = bezier.Curve(np.asfortranarray(a.points.T), a.degree)  # type: ignore[attr-defined]
-        pb = bezier.Curve(np.asfortranarray(b.points.T), b.degree)  # type: ignore[attr-defined]
-        ours, theirs = interleaved(
-            lambda a=a, b=b: a.intersections(b), lambda pa=pa, pb=pb: pa.intersect(pb)
-        )
+        pa = bezier.Curve(np.asfortranarray(a.points.T), a.degree)
+        pb = bezier.Curve(np.asfortranarray(b.points.T), b.degree)
+
+        # Defs, not lambdas: the defaults bind this pair's curves, and mypy cannot infer a
+        # lambda with defaults where a callable of no arguments is expected.
+        def our_query(a: Bezier = a, b: Bezier = b) -> list[tuple[float, float]]:
+            return a.intersections(b)
+
+        def their_query(pa: bezier.Curve = pa, pb: bezier.Curve = pb) -> object:
+            return pa.intersect(pb)
+
+        ours, theirs = interleaved(our_query, their_query)
         rows.append((name, us(ours), us(theirs), ratio(ours, theirs)))
     return (
         table(("pair", "ours µs", "dhermes bezier µs", "ours / theirs"), rows)

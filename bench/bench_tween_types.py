@@ -25,7 +25,7 @@ from typing import Any
 import pytweening
 
 from bench._harness import interleaved, ns, ratio, table
-from tweenlib.tween import Tweener
+from tweenlib.tween import Tweener, TweenOptions
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
@@ -78,10 +78,12 @@ PATHS = {
 def _ours(kind: str, n: int) -> Callable[[], None]:
     rng = random.Random(n)
     tweener = Tweener()
-    options = {"space": "oklab"} if kind == "tuple, oklab" else {}
+    options: TweenOptions = {"ease": "in_out_cubic"}
+    if kind == "tuple, oklab":
+        options["space"] = "oklab"
     objs = [Slotted(rng) if kind == "slotted" else Sprite(rng) for _ in range(n)]
     for obj in objs:  # (the list keeps them alive: the Tweener holds targets weakly)
-        tweener.to(obj, {PATHS[kind]: _end(kind, rng)}, DURATION, ease="in_out_cubic", **options)
+        tweener.to(obj, {PATHS[kind]: _end(kind, rng)}, DURATION, **options)
     tweener.update(DT)  # the tweens start: their start values are read
     assert len(tweener) == n
 
@@ -108,7 +110,9 @@ def _hand(kind: str, n: int) -> Callable[[], None]:
         end = _end(kind, rng)
         if kind in ("float", "slotted"):
             recs.append(_Rec(obj, obj.x, end))
-        elif kind == "vector2":
+            continue
+        assert isinstance(obj, Sprite)  # only the float rows tween a Slotted
+        if kind == "vector2":
             recs.append(_Rec(obj, pygame.Vector2(obj.pos), end))
         elif kind == "rect.center":
             recs.append(_Rec(obj, pygame.Vector2(obj.rect.center), pygame.Vector2(end)))
