@@ -160,14 +160,29 @@ def test_dynamic_ends_of_any_type_and_from_to() -> None:
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.floats(0.0, 0.4), min_size=1, max_size=8))
 def test_a_dynamic_end_of_time_is_split_invariant(steps: list[float]) -> None:
-    """An end that is a function of the clock: any split ends on the same value."""
+    """An end that is a function of the clock, read once a frame: any split gives the
+    blend toward the end read in its last frame, and a tween ends on the end read in the
+    frame that finished it (a frame landing on its end exactly finishes it there)."""
     tweener, ship = Tweener(), Ship()
     tweener.to(ship, {"x": lambda: 10.0 * tweener.time}, 2.0, dynamic=True)
+    finished_at = None
     for dt in steps:
         tweener.update(dt)
-    t = tweener.time
+        if finished_at is None and tweener.time >= 2.0:
+            finished_at = tweener.time
+    t = tweener.time if finished_at is None else finished_at
     p = min(t / 2.0, 1.0)
     assert ship.x == pytest.approx(p * 10.0 * t, abs=1e-9)
+
+
+def test_a_dynamic_end_is_not_read_after_its_tween_finished() -> None:
+    """The frame that lands on the end exactly is the last read: later frames leave it."""
+    for steps, last in (([2.0, 0.25], 20.0), ([1.0, 1.25], 22.5)):
+        tweener, ship = Tweener(), Ship()
+        tweener.to(ship, {"x": lambda tw=tweener: 10.0 * tw.time}, 2.0, dynamic=True)
+        for dt in steps:
+            tweener.update(dt)
+        assert ship.x == last
 
 
 def test_a_dynamic_end_that_is_not_finite_fails_that_tween_only() -> None:
