@@ -31,6 +31,13 @@ All ``β_j < 0``: concave, the minimum is an end. Otherwise (``q`` near the piec
 ``β`` is split in half by de Casteljau's algorithm, exactly, and each half tested again,
 down to ``MAX_DEPTH`` halvings, where the ends and the centre stand for it.
 
+Rounding: ``P(u) − q`` is evaluated as ``(c₀ − q) + u·(c₁ + u·(…))``, the constant
+term (the segment's first point) differenced with the query before the rest of the Horner
+sum is added. A query near a curve far from the origin keeps the digits of its distance:
+the sum rounds at the size of the curve's local terms, not at the offset's (evaluating
+``P(u)`` first rounds it to the offset's ulp, so a change of ``u`` far below rounding could
+move the distance by that ulp, and the two paths could disagree by it).
+
 The scalar path is pure Python with generated, unrolled evaluators of ``(f, g, g')``, of
 ``f`` alone (Newton's last point: whether a step converges is known before its point is
 evaluated) and of the ``β_j``. In 2-D its candidate pieces come from a grid over the
@@ -118,20 +125,24 @@ def fg_fn(deg: int, dim: int) -> FgFn:
     for d in range(dim):
         p, v, a = f"p{d}", f"v{d}", f"a{d}"
         top = d * k1 + deg
+        near = f"(c[{d * k1}] - q[{d}])"  # c₀ − q first (module docstring, "Rounding")
         if deg == 0:
-            lines += [f"    {p} = c[{top}]", f"    {v} = 0.0", f"    {a} = 0.0"]
+            lines += [f"    e{d} = {near}", f"    {v} = 0.0", f"    {a} = 0.0"]
         else:  # the first step by hand: its derivative terms are 0 (as in _fg_rows)
             lines.append(f"    {v} = c[{top}]")
-            lines.append(f"    {p} = {v} * u + c[{top - 1}]")
+            tail = near if deg == 1 else f"c[{top - 1}]"
+            lines.append(f"    {'e' + str(d) if deg == 1 else p} = {v} * u + {tail}")
         a_zero = True  # (then the next step's a = 0 * u + v is v)
         for k in range(deg - 2, -1, -1):
             lines.append(f"    {a} = {v}" if a_zero else f"    {a} = {a} * u + {v}")
             a_zero = False
             lines.append(f"    {v} = {v} * u + {p}")
-            lines.append(f"    {p} = {p} * u + c[{d * k1 + k}]")
+            if k:
+                lines.append(f"    {p} = {p} * u + c[{d * k1 + k}]")
+            else:
+                lines.append(f"    e{d} = {p} * u + {near}")
         if a_zero and deg > 0:
             lines.append(f"    {a} = 0.0")
-        lines.append(f"    e{d} = {p} - q[{d}]")
         f_terms.append(f"e{d} * e{d}")
         g_terms.append(f"e{d} * {v}")
         gp_terms.append(f"{v} * {v} + 2.0 * e{d} * {a}")
@@ -164,9 +175,13 @@ def f_fn(deg: int, dim: int) -> FFn:
     lines = ["def _f(c, u, q):"]
     for d in range(dim):
         top = d * k1 + deg
+        near = f"(c[{d * k1}] - q[{d}])"  # c₀ − q first, as in fg_fn
+        if deg == 0:
+            lines.append(f"    e{d} = {near}")
+            continue
         lines.append(f"    p{d} = c[{top}]")
-        lines += [f"    p{d} = p{d} * u + c[{d * k1 + k}]" for k in range(deg - 1, -1, -1)]
-        lines.append(f"    e{d} = p{d} - q[{d}]")
+        lines += [f"    p{d} = p{d} * u + c[{d * k1 + k}]" for k in range(deg - 1, 0, -1)]
+        lines.append(f"    e{d} = p{d} * u + {near}")
     lines.append(f"    return {' + '.join(f'e{d} * e{d}' for d in range(dim))}")
     namespace: dict[str, Any] = {}
     exec("\n".join(lines) + "\n", namespace)  # trusted source: built above from integers

@@ -213,8 +213,25 @@ def _block(
     seg_q, u_q = np.empty(Q.shape[0], dtype=seg.dtype), np.empty(Q.shape[0])
     seg_q[qi], u_q[qi] = seg, u
     seg, u = seg_q, u_q
-    diff = poly.batch(0, seg, u) - Q
+    diff = _offsets_rows(poly.coefs[0].take(seg, axis=0), u, Q)
+    at_end = u == 1.0  # (the exact end point, as the scalar path)
+    if at_end.any():
+        diff[at_end] = poly.ends[seg[at_end]] - Q[at_end]
     return seg, u, _columns(np.hypot, diff) if Q.shape[1] > 1 else np.abs(diff[:, 0])
+
+
+def _offsets_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> FloatArray:
+    """``P(u) − q`` on rows (``coef`` ``(m, k1, dim)``), ``c₀ − q`` first: the ``e`` of
+    :func:`_fg_rows`, by the same Horner steps (``(m, dim)``)."""
+    out = coef[:, 0, :] - q
+    if coef.shape[1] > 1:
+        p = coef[:, -1, :].copy()
+        for k in range(coef.shape[1] - 2, 0, -1):
+            p *= u[:, None]
+            p += coef[:, k, :]
+        p *= u[:, None]
+        out += p
+    return out
 
 
 def _columns(reduce: np.ufunc, x: FloatArray) -> FloatArray:
@@ -277,14 +294,18 @@ def _fg_rows(coef: FloatArray, u: FloatArray, q: FloatArray) -> tuple[FloatArray
     g = np.zeros(u.shape)
     gp = np.zeros(u.shape)
     for d in range(coef.shape[2]):
-        v = coef[:, deg, d]  # after the first step: P' so far, P'' / 2 zero
-        p = v * u + coef[:, deg - 1, d]
+        near = coef[:, 0, d] - q[:, d]  # c₀ − q first, as fg_fn
         acc: Any = 0.0
-        for k in range(deg - 2, -1, -1):
-            acc = acc * u + v
-            v = v * u + p
-            p = p * u + coef[:, k, d]
-        e = p - q[:, d]
+        if deg == 0:
+            e, v = near, np.zeros(u.shape)
+        else:
+            v = coef[:, deg, d]  # after the first step: P' so far, P'' / 2 zero
+            p = v * u + (near if deg == 1 else coef[:, deg - 1, d])
+            for k in range(deg - 2, -1, -1):
+                acc = acc * u + v
+                v = v * u + p
+                p = p * u + (coef[:, k, d] if k else near)
+            e = p
         f += e * e
         g += e * v
         gp += v * v + 2.0 * e * acc
