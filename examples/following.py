@@ -107,17 +107,20 @@ class Following(Scene):
     def follow(
         self, kind: str, start: float, lane: float, mode: str, speed: float = SPEED, **cb: Any
     ) -> None:
-        """Run one ship along the track in the tweener (``Tweener.follow_path``)."""
+        """Run one ship along the track in the tweener: ``tweener.add(PathFollower(...))``,
+        the long form of ``Tweener.follow_path`` that keeps the follower's type."""
         mover = RotatingSprite(self.ships[kind], self.track(0.0), 0.0, self.sprites)
-        follower: PathFollower = self.tweener.follow_path(
-            mover,
-            self.track,
-            speed=speed,
-            mode=mode,
-            start=start,
-            rotate=True,
-            lateral_offset=lane,
-            **cb,
+        follower = self.tweener.add(
+            PathFollower(
+                self.track,
+                target=mover,
+                speed=speed,
+                mode=mode,
+                start=start,
+                rotate=True,
+                lateral_offset=lane,
+                **cb,
+            )
         )
         self.movers.append((kind, mover, follower))
 

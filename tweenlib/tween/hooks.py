@@ -12,10 +12,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from tweenlib.tween.animation import Animation
+
 __all__ = ["make_path_follower", "register_path_follower"]
 
 #: ``factory(path, target=..., **options)`` -> an Animation, as registered.
-PathFollowerFactory = Callable[..., Any]
+PathFollowerFactory = Callable[..., Animation]
 
 _path_follower: list[PathFollowerFactory] = []
 
@@ -28,7 +30,7 @@ def register_path_follower(factory: PathFollowerFactory) -> None:
     _path_follower[:] = [factory]
 
 
-def make_path_follower(path: Any, target: object, **options: Any) -> Any:
+def make_path_follower(path: Any, target: object, **options: Any) -> Animation:
     """A path follower of ``target`` along ``path`` from the registered factory."""
     if not _path_follower:
         raise RuntimeError("no path follower is registered: import tweenlib.follow first")

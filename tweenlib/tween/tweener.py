@@ -352,7 +352,7 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
 
     def follow_path(
         self, target: object, path: CurveLike, *, tag: str | None = None, **options: Any
-    ) -> Any:
+    ) -> Animation:
         """Move ``target`` along ``path`` by arc length: a :class:`tweenlib.follow.PathFollower`
         (``speed=`` or ``duration=``, ``mode=``, ``rotate=``, ...) added to this Tweener
         (``tag`` as in :meth:`add`).
