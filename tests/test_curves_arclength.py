@@ -223,13 +223,34 @@ def test_table_is_cached_and_curve_immutable() -> None:
     """The arc table is built once (lazily, by the first distance query; not by length)
     and reused, and length stays what it was before the table."""
     c = CubicBezier((0, 0), (1, 1), (2, 1), (3, 0))
-    assert c._arc is None
+    assert not c.has_arc_table
     first = c.length
-    assert c._arc is None
+    assert not c.has_arc_table
     assert c.point_at_distance(first / 2)
-    table = c._arc
-    assert table is not None and c.length == first == table.length
-    assert c.point_at_distance(first / 3) and c._arc is table
+    assert c.has_arc_table
+    table = c.arc_table()
+    assert c.length == first == table.length
+    assert c.point_at_distance(first / 3) and c.arc_table() is table
+    for column in (table.cumulative, table.length_polynomials):
+        with pytest.raises(ValueError, match="read-only"):
+            column[0] = 1.0
+
+
+def test_arc_table_built_ahead_changes_no_answer() -> None:
+    """``arc_table()`` in a loading screen builds the table the first query would have built:
+    the same answers to the bit, scalar and batch, and no second table."""
+    from tweenlib.curves import CatmullRom
+
+    pts = np.cumsum(np.random.default_rng(4).normal(size=(12, 2)) * 10.0, axis=0)
+    ahead, lazy = CatmullRom(pts), CatmullRom(pts)
+    table = ahead.arc_table()
+    assert ahead.has_arc_table and not lazy.has_arc_table
+    s = np.random.default_rng(5).random(200) * lazy.length
+    assert np.array_equal(ahead.t_at_distance(s), lazy.t_at_distance(s))
+    assert [ahead.point_at_distance(float(x)) for x in s] == [
+        lazy.point_at_distance(float(x)) for x in s
+    ]
+    assert ahead.arc_table() is table and lazy.arc_table().length == table.length
 
 
 def test_a_curve_that_never_moves() -> None:
@@ -368,11 +389,11 @@ def test_interval_grid_equals_binary_search() -> None:
     """The grid lookups find the same interval as a binary search, crowded or not, so the
     scalar and batch inversions agree bit for bit."""
     for c in (cusp_curve(0.5), CubicBezier((0, 0), (3, 2), (0, 2), (2, 0))):
-        table = c._table()
-        L = table.length
-        s = np.concatenate([np.random.default_rng(0).random(2000) * L, table._cum, [L]])
-        want = np.minimum(np.searchsorted(table._cum, s, side="right") - 1, table._isp.size - 1)
-        np.testing.assert_array_equal(table._interval_of(s), want)
+        table = c.arc_table()
+        L, cum = table.length, table.cumulative
+        s = np.concatenate([np.random.default_rng(0).random(2000) * L, cum, [L]])
+        want = np.minimum(np.searchsorted(cum, s, side="right") - 1, cum.size - 2)
+        np.testing.assert_array_equal(table.interval_of(s), want)
         idx, u = table.invert_batch(s)
         assert [table.invert_scalar(float(x)) for x in s] == list(
             zip(idx.tolist(), u.tolist(), strict=True)
@@ -382,9 +403,11 @@ def test_interval_grid_equals_binary_search() -> None:
 def test_interval_polynomials_match_the_quadrature() -> None:
     """Every interval's length polynomial reaches its quadrature length at x = 1."""
     c = cusp_curve(0.77)
-    table = c._table()
-    ends = np.array([sum(row[9:16]) for row in table._rows])
-    np.testing.assert_allclose(ends, np.diff(table._cum), rtol=0, atol=1e-14 * table.length)
+    table = c.arc_table()
+    poly = table.length_polynomials
+    assert poly.shape[0] == table.cumulative.size - 1 and not poly[:, 0].any()  # S_j(0) = 0
+    ends = np.array([sum(row) for row in poly.tolist()])
+    np.testing.assert_allclose(ends, np.diff(table.cumulative), rtol=0, atol=1e-14 * table.length)
 
 
 @pytest.mark.parametrize("k", [1e-300, 1e-170, 1e170, 1e300])
@@ -449,7 +472,7 @@ def test_fresh_cubic_length_matches_quad(pts: list[Any], squeeze: float) -> None
     ref = quad_length(c, [k for k in kinks if 0.0 < k < 1.0])
     got = c.length
     assert abs(got - ref) <= 1e-12 * ref + 1e-300
-    assert c._arc is None
+    assert not c.has_arc_table
     assert c.point_at_distance(got) == tuple(P[-1]) and c.length == got
 
 

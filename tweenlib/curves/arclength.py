@@ -1,4 +1,6 @@
-"""Arc length of a piecewise polynomial and its inverse (internal; used through the classes).
+"""Arc length of a piecewise polynomial and its inverse: the table behind every curve's
+distance queries (a curve builds it on the first one; :meth:`Curve.arc_table()
+<tweenlib.curves.Curve.arc_table>` hands it out).
 
 Length ``L = Σ_i ∫_0^1 |P_i'(u)| du``. Each segment's integral is computed by 10-point
 Gauss–Legendre quadrature on sub-intervals chosen adaptively: an interval [a, b] is split in
@@ -14,7 +16,7 @@ run on these polynomials only, so a query costs a few Horner lines instead of qu
 
 - ``distance_at``: the interval of ``u`` by binary search, then ``cum_j + S_j(x)``.
 - ``t_at_distance``: the interval of ``s`` by binary search in the running totals (the
-  batch path looks in a uniform grid over [0, L] first, see ``_interval_of``), a first
+  batch path looks in a uniform grid over [0, L] first, see :meth:`ArcTable.interval_of`), a first
   guess ``x₀`` from a monotone cubic through the interval's ends with slopes
   ``dx/dy = span / S_j'`` (Fritsch & Carlson, *SIAM J. Numer. Anal.* 17, 1980: end slopes in
   [0, 3] keep it monotone), then Newton on ``S_j(x) = s − cum_j`` (derivative
@@ -40,12 +42,16 @@ import math
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from tweenlib.curves import _arcfit
+from tweenlib.curves._input import read_only
 from tweenlib.curves._poly import PiecewisePoly
 from tweenlib.typing import FloatArray
 
 __all__ = ["ArcTable"]
+
+IntArray = npt.NDArray[np.intp]
 
 
 def _gauss(nodes: tuple[float, ...], weights: tuple[float, ...]) -> tuple[FloatArray, FloatArray]:
@@ -116,6 +122,12 @@ class ArcTable:
     >>> table = ArcTable(line)
     >>> table.length, table.invert_scalar(2.5)
     (5.0, (0, 0.5))
+
+    A curve builds its table on the first distance query (or
+    :meth:`Curve.arc_table() <tweenlib.curves.Curve.arc_table>`) and keeps it; read-only
+    accessors show what it holds: :attr:`cumulative` (the running lengths at the interval
+    ends), :attr:`length_polynomials` (the arc length within each interval) and
+    :meth:`interval_of` (the interval of a distance).
     """
 
     __slots__ = (
@@ -167,6 +179,37 @@ class ArcTable:
             poly.n_seg,
             length if given else None,
         )
+
+    # -- reading the table -----------------------------------------------------------------
+    @property
+    def cumulative(self) -> FloatArray:
+        """Read-only running arc lengths at the interval ends, ``(n_intervals + 1,)``: 0
+        first, :attr:`length` last; interval ``j`` holds the distances from
+        ``cumulative[j]`` to ``cumulative[j + 1]``.
+
+        >>> line = PiecewisePoly(np.array([[[0.0, 0.0], [3.0, 4.0]]]), np.array([[3.0, 4.0]]))
+        >>> cum = ArcTable(line).cumulative
+        >>> float(cum[0]), float(cum[-1]), bool((np.diff(cum) > 0).all())
+        (0.0, 5.0, True)
+        """
+        return self._cum
+
+    @property
+    def length_polynomials(self) -> FloatArray:
+        """Read-only power coefficients ``(n_intervals, degree + 1)``, lowest power first, of
+        each interval's arc length from its start: ``S_j(x) = Σ_k c[j, k]·x**k`` at the
+        fraction ``x`` in [0, 1] of the interval, ``c[j, 0] = 0``, and ``S_j(1)`` the
+        interval's length ``cumulative[j + 1] − cumulative[j]`` to ``1e-14 · length`` (the
+        degree is ``tweenlib.curves._arcfit.DEGREE``, 7).
+
+        >>> line = PiecewisePoly(np.array([[[0.0, 0.0], [3.0, 4.0]]]), np.array([[3.0, 4.0]]))
+        >>> table = ArcTable(line)
+        >>> ends = table.length_polynomials.sum(axis=1)  # S_j(1)
+        >>> bool(np.allclose(ends, np.diff(table.cumulative), rtol=0, atol=1e-14 * 5.0))
+        True
+        """
+        c = self._block[3 : 3 + _D].T
+        return read_only(np.column_stack([np.zeros(c.shape[0]), c]))
 
     # -- building --------------------------------------------------------------------------
     def _subdivide(self, n: int) -> tuple[Any, FloatArray, FloatArray, FloatArray]:
@@ -279,7 +322,7 @@ class ArcTable:
         self._first: list[int] = np.searchsorted(seg, np.arange(n + 1)).tolist()
 
     def _store_grid(self) -> None:
-        """The grid of :meth:`_interval_of`: GRID cells an interval over [0, L], each naming
+        """The grid of :meth:`interval_of`: GRID cells an interval over [0, L], each naming
         the interval holding its start; ``cum_next[j] = cum[j+1]``, +inf for the last
         interval so that no query steps past it."""
         cum, n_int = self._cum, self._isp.size
@@ -421,7 +464,7 @@ class ArcTable:
         """:meth:`invert_scalar` for an array of distances; no loop over the elements."""
         if self.length == 0.0 or s.size == 0:
             return np.zeros(s.shape, dtype=np.intp), np.zeros(s.shape)
-        j = self._interval_of(s)
+        j = self.interval_of(s)
         blk = self._block.take(j, axis=1)  # guess and S coefficients: (3 + D, m)
         r = s - self._cum.take(j)
         y = r * self._isp.take(j)
@@ -441,17 +484,25 @@ class ArcTable:
             u[start], idx[start] = 0.0, 0
         return idx, u
 
-    def _interval_of(self, s: FloatArray) -> Any:
-        """The interval of each distance: the last j with ``cum_j <= s`` (the last interval
-        for s = length), the same as a binary search in the running totals.
+    def interval_of(self, s: FloatArray) -> IntArray:
+        """The interval of each distance in ``s`` (a float array in [0, length], unchecked
+        like :meth:`invert_batch`): the last ``j`` with ``cumulative[j] <= s`` (the last
+        interval for ``s = length``), the same as a binary search in :attr:`cumulative`.
 
         A binary search costs ~80 ns a random query; instead a uniform grid of GRID cells an
         interval names the interval holding each grid cell's start, a query steps once past
         an interval end, and the few left (where intervals crowd) take the binary search.
+
+        >>> line = PiecewisePoly(np.array([[[0.0, 0.0], [3.0, 4.0]]]), np.array([[3.0, 4.0]]))
+        >>> table = ArcTable(line)
+        >>> table.cumulative.size - 1  # on a line: 32 equal intervals, 5/32 long
+        32
+        >>> table.interval_of(np.array([0.0, 0.5, 5.0])).tolist()
+        [0, 3, 31]
         """
         g = (s * self._g_scale).astype(np.intp)
         np.minimum(g, self._g_first.size - 1, out=g)
-        j = self._g_first.take(g)
+        j: IntArray = self._g_first.take(g)
         j += s >= self._cum_next.take(j)
         miss = np.flatnonzero((s >= self._cum_next.take(j)) | (s < self._cum.take(j)))
         if miss.size:

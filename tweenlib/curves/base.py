@@ -329,10 +329,36 @@ class _Piecewise(CurveOperations):
         return geometry.bbox_segments(p.coefs[0], p.coefs[0][:, 0], p.ends)
 
     # -- arc length ------------------------------------------------------------------------
-    def _table(self) -> ArcTable:
+    def arc_table(self) -> ArcTable:
+        """The arc-length table the distance queries (``distance_at``, ``t_at_distance``,
+        ``point_at_distance``, ``sample``) run on (:class:`~tweenlib.curves.arclength.ArcTable`):
+        built here if no query has built it yet, then kept. Call it in a loading screen to
+        build it ahead instead of in the frame of the first distance query (about 7 ms for
+        a 50-point Catmull-Rom spline); the answers are the same either way.
+
+        >>> from tweenlib.curves import CatmullRom
+        >>> track = CatmullRom([(0, 0), (100, 50), (200, 0), (300, 80)])
+        >>> table = track.arc_table()
+        >>> table.length == track.length and track.arc_table() is table
+        True
+        """
         if self._arc is None:
             self._arc = ArcTable(self._poly, self.length)  # lazy: built on first use, cached
         return self._arc
+
+    @property
+    def has_arc_table(self) -> bool:
+        """Whether the arc-length table exists yet (a distance query or :meth:`arc_table`
+        built it); ``length`` alone never builds it.
+
+        >>> from tweenlib.curves import LinearBezier
+        >>> line = LinearBezier((0, 0), (3, 4))
+        >>> round(line.length, 12), line.has_arc_table
+        (5.0, False)
+        >>> line.point_at_distance(2.5), line.has_arc_table
+        ((1.5, 2.0), True)
+        """
+        return self._arc is not None
 
     def scalar_evaluator(self) -> ScalarEvaluator | None:
         """The unchecked scalar pieces behind ``t_at_distance``, ``evaluate`` and
@@ -352,7 +378,7 @@ class _Piecewise(CurveOperations):
         if any(getattr(cls, m) is not getattr(_Piecewise, m) for m in _EVALUATORS):
             return None
         return ScalarEvaluator(
-            self._table().invert_scalar, self._f0, self._flat0, self._f1, self._flat1, self._n
+            self.arc_table().invert_scalar, self._f0, self._flat0, self._f1, self._flat1, self._n
         )
 
     @property
@@ -379,7 +405,7 @@ class _Piecewise(CurveOperations):
         >>> round(LinearBezier((0, 0), (3, 4)).distance_at(0.5), 12)
         2.5
         """
-        table = self._table()
+        table = self.arc_table()
         if isinstance(t, np.ndarray):
             idx, uu = self._locate_batch(t)
             return table.distance_batch(idx, uu).reshape(np.shape(t))
@@ -389,7 +415,7 @@ class _Piecewise(CurveOperations):
     def _check_s(self, s: Any) -> float:
         if type(s) is not float:
             s = real("s", s)
-        L = self._table().length
+        L = self.arc_table().length
         if 0.0 <= s <= L:
             return float(s)
         if not math.isfinite(s):
@@ -406,7 +432,7 @@ class _Piecewise(CurveOperations):
         if s.dtype.kind not in "fiu":
             raise TypeError(f"s must be a real-number array, got dtype {s.dtype}")
         arr = finite_array("s", s).ravel()
-        L = self._table().length
+        L = self.arc_table().length
         if self._closed:
             if L == 0:
                 return np.zeros_like(arr)
@@ -430,7 +456,7 @@ class _Piecewise(CurveOperations):
         >>> round(c.t_at_distance(c.length / 2), 12)   # symmetric: half way is t = 1/2
         0.5
         """
-        arc = self._arc or self._table()
+        arc = self._arc or self.arc_table()
         if type(s) is float and 0.0 <= s <= arc.length:  # the hot scalar case, checks inline
             i, u = arc.invert_scalar(s)
             return i + u
@@ -452,7 +478,7 @@ class _Piecewise(CurveOperations):
         >>> c.point_at_distance(c.length)
         (2.0, 0.0)
         """
-        arc = self._arc or self._table()
+        arc = self._arc or self.arc_table()
         if type(s) is float and 0.0 <= s <= arc.length:
             i, u = arc.invert_scalar(s)
         elif isinstance(s, np.ndarray):
