@@ -160,12 +160,12 @@ def test_closed_spline_wraps() -> None:
     np.testing.assert_allclose(s(np.array([5.25, -0.75])), [s(1.25), s(3.25)], atol=1e-15)
 
 
-def test_hook_from_tangents_separate_velocities() -> None:
-    """_from_tangents: segment i leaves with outgoing[i] and arrives with incoming[i+1]."""
+def test_from_tangents_separate_velocities() -> None:
+    """from_tangents: segment i leaves with outgoing[i] and arrives with incoming[i+1]."""
     pts = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
     out = np.array([[1.0, 0.0], [1.0, 2.0], [5.0, 5.0]])
     inc = np.array([[9.0, 9.0], [0.0, 1.0], [1.0, -1.0]])
-    s = HermiteSpline._from_tangents(pts, out, inc)
+    s = HermiteSpline.from_tangents(pts, out, inc)
     assert isinstance(s, HermiteSpline) and s.n_segments == 2
     np.testing.assert_allclose(s.velocity(0.0), out[0])
     np.testing.assert_allclose(s.velocity(0.999999999999), inc[1], atol=1e-9)
@@ -174,8 +174,22 @@ def test_hook_from_tangents_separate_velocities() -> None:
     assert s.continuity() == [0]  # different velocities across the knot: C0 only
     seg = s.segments[1]
     assert isinstance(seg, CubicHermite) and seg.u == (1.0, 2.0) and seg.v == (1.0, -1.0)
-    closed = HermiteSpline._from_tangents(pts, out, inc, closed=True)
+    closed = HermiteSpline.from_tangents(pts, out, inc, closed=True)
     np.testing.assert_allclose(closed.velocity(2.999999999999), inc[0], atol=1e-9)
+
+
+def test_from_tangents_names_a_bad_argument_and_gives_a_hermite_spline() -> None:
+    """A velocity array of the wrong shape is named; a subclass's call gives a HermiteSpline
+    (its own state would be missing); the two velocities need no constructor arguments."""
+    pts = [(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)]
+    with pytest.raises(ValueError, match=r"outgoing must have one 2-D vector per point"):
+        HermiteSpline.from_tangents(pts, [(1.0, 0.0)] * 2, [(1.0, 0.0)] * 3)
+    with pytest.raises(ValueError, match=r"incoming must have one 2-D vector per point"):
+        HermiteSpline.from_tangents(pts, [(1.0, 0.0)] * 3, [(1.0, 0.0, 0.0)] * 3)
+    s = _Doubled.from_tangents(pts, [(1.0, 0.0)] * 3, [(0.0, 1.0)] * 3)
+    assert type(s) is HermiteSpline and s(2.0) == (2.0, 0.0)
+    with pytest.raises(TypeError, match="separate outgoing and incoming"):
+        s.constructor_args()
 
 
 class _Doubled(HermiteSpline):

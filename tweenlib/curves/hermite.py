@@ -11,7 +11,7 @@ with B = A + U/3 and C = D − V/3 (:meth:`CubicHermite.to_bezier`).
 Splines, and the hook the Catmull-Rom / Cardinal / Kochanek–Bartels types build on::
 
     HermiteSpline(points, velocities, *, closed=False)      # outgoing == incoming
-    HermiteSpline._from_tangents(points, outgoing, incoming, *, closed=False)  # classmethod
+    HermiteSpline.from_tangents(points, outgoing, incoming, *, closed=False)  # corners
     self._init_hermite(points, outgoing, incoming, closed)  # from a subclass __init__
 
 ``points``, ``outgoing``, ``incoming``: (n, dim) arrays (or sequences). Segment i runs from
@@ -182,18 +182,28 @@ class HermiteSpline(Keyframed, Spline):
         self._init_hermite(points, vel * after[:, None], vel * before[:, None], closed, keys)
         self._given_velocities = read_only(vel)  # per unit of time: the scaled ones are not
 
-    @classmethod
-    def _from_tangents(
-        cls,
+    @staticmethod
+    def from_tangents(
         points: PointsLike,
         outgoing: PointsLike,
         incoming: PointsLike,
         *,
         closed: bool = False,
     ) -> HermiteSpline:
-        """A spline of this class with separate outgoing/incoming velocities (protected)."""
-        obj = cls.__new__(cls)
-        HermiteSpline._init_hermite(obj, points, outgoing, incoming, closed)
+        """A HermiteSpline whose velocity may change at a knot (an animation editor's
+        "broken" tangents): segment ``i`` leaves ``points[i]`` with ``outgoing[i]`` and
+        arrives at the next point with its ``incoming``, each ``(n, dim)`` like ``points``
+        (open: ``incoming[0]`` and ``outgoing[-1]`` unused). The spline is C0 where the two
+        differ, C1 where they agree. Always a HermiteSpline, also called on a subclass.
+
+        >>> s = HermiteSpline.from_tangents(
+        ...     [(0, 0), (1, 1), (2, 0)], outgoing=[(1, 0), (0, -1), (0, 0)],
+        ...     incoming=[(0, 0), (0, 1), (1, 0)])
+        >>> s.segments[0].v, s.segments[1].u, s.continuity()  # in at (1, 1), then out
+        ((0.0, 1.0), (0.0, -1.0), [0])
+        """
+        obj = HermiteSpline.__new__(HermiteSpline)
+        obj._init_hermite(points, outgoing, incoming, closed)
         return obj
 
     def _init_hermite(
@@ -299,8 +309,8 @@ class HermiteSpline(Keyframed, Spline):
     def constructor_args(self) -> dict[str, object]:
         """Keyword arguments that rebuild this spline exactly: ``type(self)(**args)``.
 
-        A spline made with separate outgoing and incoming velocities (the protected
-        ``_from_tangents``) has no such arguments: ``TypeError``.
+        A spline made with separate outgoing and incoming velocities
+        (:meth:`from_tangents`) has no such arguments: ``TypeError``.
 
         >>> HermiteSpline([(0, 0), (1, 0)], [(1, 0), (1, 0)]).constructor_args()["closed"]
         False
