@@ -1261,44 +1261,38 @@ def test_lean_path_in_a_tweener_equals_the_general_path(cfg: dict[str, Any], dts
         assert len(tw_f) == len(tw_g)
 
 
-def _count_general_frames(monkeypatch: pytest.MonkeyPatch) -> list[Any]:
-    """The animations each general-path frame (the engine's ``_sync``) runs, in order."""
-    from tweenlib.tween.animation import Animation
+def test_running_frames_take_the_lean_path():
+    """After its first frame a running follower skips the engine's general path (its
+    ``general_frames`` count stays); a control sends the next frame the general way, and
+    the end goes through it. Driven by a Tweener, the same."""
+    from tweenlib.tween import Tweener
 
-    general: list[Any] = []
-    real_sync = Animation._sync
-
-    def counting(self: Any, sink: Any) -> float:
-        general.append(self)
-        return real_sync(self, sink)
-
-    monkeypatch.setattr(Animation, "_sync", counting)
-    return general
-
-
-def test_running_frames_take_the_lean_path(monkeypatch: pytest.MonkeyPatch):
-    """After its first frame a running follower skips the engine's general _sync; a
-    control sends the next frame the general way, and the end goes through it."""
-    general = _count_general_frames(monkeypatch)
     s = Sprite()
     f = PathFollower(LEAN_PATHS["open"], speed=50.0, target=s, rotate=True)
+    assert f.general_frames == 0
     for _ in range(5):
         f.update(0.125)
-    assert len(general) == 1 and s.pos == f.position and f.frame_path == "lean"
+    assert f.general_frames == 1 and s.pos == f.position and f.frame_path == "lean"
     f.pause()
     assert f.frame_path == "general"
     f.resume()
     f.update(0.125)
     f.update(0.125)
-    assert len(general) == 2
+    assert f.general_frames == 2
     f.update(100.0)  # past the end: the general path completes it, exactly at the end
-    assert len(general) == 3 and f.done and f.position == LEAN_PATHS["open"].evaluate(4.0)
+    assert f.general_frames == 3 and f.done and f.position == LEAN_PATHS["open"].evaluate(4.0)
+    tw, sprite = Tweener(), Sprite()
+    driven = tw.add(PathFollower(LEAN_PATHS["open"], speed=50.0, target=sprite))
+    for _ in range(5):
+        tw.update(0.125)
+    assert driven.general_frames == 1 and driven.frame_path == "lean"
+    assert sprite.pos == driven.position
+    assert driven.position == pytest.approx(LEAN_PATHS["open"].point_at_distance(31.25), abs=1e-9)
 
 
 def test_frame_policy_general_keeps_frames_on_the_general_path(monkeypatch: pytest.MonkeyPatch):
-    """``frame_policy="general"``: every frame through the engine's general _sync, and the path
-    called through its public methods (no scalar evaluator); a bad policy is refused."""
-    general = _count_general_frames(monkeypatch)
+    """``frame_policy="general"``: every frame through the engine's general path, and the
+    path called through its public methods (no scalar evaluator); a bad policy is refused."""
     from tweenlib.curves import LinearBezier
 
     path = LinearBezier((0.0, 0.0), (4.0, 0.0))
@@ -1315,10 +1309,10 @@ def test_frame_policy_general_keeps_frames_on_the_general_path(monkeypatch: pyte
     for _ in range(5):
         f.update(0.125)
         assert f.frame_path == "general"
-    assert len(general) == 5 and len(calls) == 5
+    assert f.general_frames == 5 and len(calls) == 5
     for _ in range(5):
         lean.update(0.125)
-    assert len(general) == 6 and len(calls) == 5  # (its scalar pieces, taken at the start)
+    assert lean.general_frames == 1 and len(calls) == 5  # (its scalar pieces, taken at the start)
     assert f.position == lean.position == (0.625, 0.0)
     with pytest.raises(ValueError, match="frame_policy must be one of"):
         PathFollower(path, speed=1.0, frame_policy="lean")  # type: ignore[arg-type]

@@ -59,6 +59,7 @@ class FollowerEngine(Animation):
         "_ease",
         "_eval",
         "_general",
+        "_general_frames",
         "_has_target",
         "_lateral",
         "_lean",
@@ -105,6 +106,7 @@ class FollowerEngine(Animation):
     _look_on: bool  # an angle or a lateral offset to compute each frame
     _lean: bool  # True while a frame may take the lean path (see _sync)
     _general: bool  # frame_policy="general": never the lean path, the path's public calls
+    _general_frames: int  # frames run on the engine's general path (PathFollower.general_frames)
     _phi: float
     _distance: float
     _spline_t: float
@@ -328,6 +330,7 @@ class FollowerEngine(Animation):
                         self._write(obj)
                     return 0.0
                 # (its target is gone: the general path below kills the follower)
+        self._general_frames += 1
         left = super()._sync(sink)
         self._lean = (
             self._started

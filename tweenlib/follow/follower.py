@@ -168,6 +168,7 @@ class PathFollower(FollowerEngine):
         self._look_on = self._lateral != 0.0 or self._rotate
         super().__init__(self._trip_time(0.0), on_complete=on_complete)
         self._lean = False  # see _sync: True while a frame may take the lean path
+        self._general_frames = 0
         self._place(self._phi_start)
 
     # -- controls ---------------------------------------------------------------------------
@@ -284,6 +285,27 @@ class PathFollower(FollowerEngine):
         'general'
         """
         return "lean" if self._lean else "general"
+
+    @property
+    def general_frames(self) -> int:
+        """How many frames of its own ``update`` or its Tweener's have run on the engine's
+        general path (the others took the lean one, see :attr:`frame_path`): a profiling
+        aid. A running follower adds one for its first frame, one after each control, one
+        at its end; a count that grows every frame means something (a speed or time-scale
+        set each frame, ``frame_policy="general"``) keeps it off the lean path. Frames a
+        parent animation renders are the parent's and not counted.
+
+        >>> from tweenlib.curves import LinearBezier
+        >>> f = PathFollower(LinearBezier((0, 0), (10, 0)), speed=4.0)
+        >>> leftovers = [f.update(0.25) for _ in range(4)]
+        >>> f.general_frames  # the first frame only
+        1
+        >>> f.pause(); f.resume()
+        >>> leftover = f.update(0.25)
+        >>> f.general_frames
+        2
+        """
+        return self._general_frames
 
     @property
     def leg_time(self) -> float:
