@@ -5,7 +5,7 @@ from __future__ import annotations
 import subprocess
 import sys
 import textwrap
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 
 import numpy as np
 import pygame
@@ -27,19 +27,8 @@ from tweenlib.interpolate import (
     registry,
     shortest_angle,
     slerp,
+    unregister_interpolator,
 )
-
-
-@pytest.fixture
-def clean_registry() -> Iterator[None]:
-    """Restore the registry after a test that registers its own types."""
-    saved, refused = dict(registry._REGISTRY), dict(registry._REFUSED)
-    yield
-    registry._REGISTRY.clear()
-    registry._REGISTRY.update(saved)
-    registry._REFUSED.clear()
-    registry._REFUSED.update(refused)
-    registry._RESOLVED.clear()
 
 
 def _run(code: str) -> subprocess.CompletedProcess[str]:
@@ -121,26 +110,62 @@ def test_interpolator_for_returns_the_registered_function() -> None:
     assert interpolator_for((1, 2)) is registry.lerp_sequence
 
 
-def test_subclasses_use_the_nearest_registered_base(clean_registry: None) -> None:
-    """Lookup walks the MRO: a tuple subclass uses the tuple rule until it gets its own."""
+def test_subclasses_use_the_nearest_registered_base() -> None:
+    """Lookup walks the MRO: a tuple subclass uses the tuple rule until it gets its own,
+    and again once that is unregistered."""
 
     class Point(tuple[float, float]):
         pass
 
+    before = registered_types()
     assert interpolator_for(Point((0.0, 1.0))) is registry.lerp_sequence
 
     def halfway(a: Point, b: Point, t: float) -> str:
         return "mine"
 
     register_interpolator(Point, halfway)
-    assert interpolate(Point((0.0, 1.0)), Point((1.0, 2.0)), 0.5) == "mine"
-    assert Point in registered_types()
+    try:
+        assert interpolate(Point((0.0, 1.0)), Point((1.0, 2.0)), 0.5) == "mine"
+        assert registered_types() == [*before, Point]
+    finally:
+        unregister_interpolator(Point)
+    assert registered_types() == before
+    assert interpolate(Point((0.0, 1.0)), Point((1.0, 2.0)), 0.5) == (0.5, 1.5)
 
 
-def test_register_replaces_an_existing_interpolator(clean_registry: None) -> None:
-    """Registering for a type that has one replaces it."""
+def test_register_replaces_an_existing_interpolator() -> None:
+    """Registering for a type that has one replaces it (in its place in the order)."""
+    before, original = registered_types(), interpolator_for(0.0)
     register_interpolator(float, lambda a, b, t: -1.0)
-    assert interpolate(0.0, 1.0, 0.5) == -1.0
+    try:
+        assert interpolate(0.0, 1.0, 0.5) == -1.0 and registered_types() == before
+    finally:
+        register_interpolator(float, original)
+    assert interpolate(0.0, 1.0, 0.5) == 0.5
+
+
+def test_unregister_restores_a_built_in_refusal_and_names_a_bad_argument() -> None:
+    """Unregistering bool refuses it again (it would pass as an int otherwise); a type with
+    no interpolator of its own, or a non-type, is named and changes nothing."""
+    register_interpolator(bool, lambda a, b, t: b if t >= 0.5 else a)
+    try:
+        assert interpolate(False, True, 0.75) is True
+    finally:
+        unregister_interpolator(bool)
+    assert bool not in registered_types()
+    with pytest.raises(TypeError, match=r"no interpolator for bool.*not a quantity to blend"):
+        interpolate(True, False, 0.5)  # (a miss: the pygame glue registers its types now)
+
+    class Meters(float):
+        pass
+
+    before = registered_types()
+
+    with pytest.raises(ValueError, match=r"type_ has no interpolator registered.*Meters"):
+        unregister_interpolator(Meters)
+    with pytest.raises(TypeError, match=r"type_ must be a class, got 'float'"):
+        unregister_interpolator("float")  # type: ignore[arg-type]
+    assert registered_types() == before and interpolate(Meters(1.0), 3.0, 0.5) == 2.0
 
 
 def test_register_rejects_non_types_and_non_callables() -> None:

@@ -46,6 +46,7 @@ from tweenlib.interpolate.registry import (
     interpolator_for,
     register_interpolator,
     registered_types,
+    unregister_interpolator,
 )
 from tweenlib.interpolate.rotation import nlerp, slerp
 from tweenlib.typing import Interpolator
@@ -75,5 +76,6 @@ __all__ = [
     "slerp",
     "to_hex",
     "to_space",
+    "unregister_interpolator",
     "with_prepare",
 ]

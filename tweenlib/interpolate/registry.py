@@ -32,14 +32,22 @@ T = TypeVar("T")
 #: A tuple or list: ``lerp_sequence`` gives the kind of ``a`` back.
 SequenceT = TypeVar("SequenceT", tuple[Any, ...], list[Any])
 
-__all__ = ["interpolate", "interpolator_for", "register_interpolator", "registered_types"]
+__all__ = [
+    "interpolate",
+    "interpolator_for",
+    "register_interpolator",
+    "registered_types",
+    "unregister_interpolator",
+]
 
 _REGISTRY: dict[type, Interpolator[Any]] = {}
-_REFUSED: dict[type, str] = {
+#: The types refused out of the box, with why (registering one lifts its refusal).
+_BUILT_IN_REFUSALS: dict[type, str] = {
     bool: "bool is not a quantity to blend",
     str: "strings do not blend; for hex colours use lerp_color",
     bytes: "bytes do not blend",
 }
+_REFUSED: dict[type, str] = dict(_BUILT_IN_REFUSALS)
 #: type -> interpolator, filled by lookups so that ``interpolate`` skips the MRO walk.
 _RESOLVED: dict[type, Interpolator[Any]] = {}
 _isfinite = math.isfinite
@@ -62,6 +70,30 @@ def register_interpolator(type_: type, fn: Callable[[Any, Any, Any], Any]) -> No
     _REGISTRY[type_] = fn
     _REFUSED.pop(type_, None)
     _RESOLVED.clear()  # a new entry may change what any subclass resolves to
+
+
+def unregister_interpolator(type_: type) -> None:
+    """Remove the interpolator registered for exactly ``type_`` (a plug-in unloaded, a
+    test's own type): values of ``type_`` then use their nearest registered base, and a
+    type refused out of the box (``bool``, ``str``, ``bytes``) is refused again.
+
+    >>> class Level(int): ...
+    >>> register_interpolator(Level, lambda a, b, t: Level(round((1 - t) * a + t * b)))
+    >>> unregister_interpolator(Level)
+    >>> interpolate(Level(1), Level(4), 0.75)  # as an int again
+    3.25
+    """
+    if not isinstance(type_, type):
+        raise TypeError(f"type_ must be a class, got {type_!r} ({type(type_).__name__})")
+    if type_ not in _REGISTRY:
+        raise ValueError(
+            f"type_ has no interpolator registered for it, got {type_.__qualname__}; "
+            "registered_types() lists those that have"
+        )
+    del _REGISTRY[type_]
+    if type_ in _BUILT_IN_REFUSALS:
+        _REFUSED[type_] = _BUILT_IN_REFUSALS[type_]
+    _RESOLVED.clear()  # what a subclass resolved to may have been this entry
 
 
 def register_default(type_: type, fn: Callable[[Any, Any, Any], Any]) -> None:
