@@ -147,7 +147,7 @@ def test_pruned_closest_equals_the_exhaustive_search() -> None:
 
     rng = np.random.default_rng(11)
     s = HermiteSpline(np.cumsum(rng.normal(size=(40, 2)), axis=0), rng.normal(size=(40, 2)))
-    coef, ends = s.coefficients, s._poly.ends
+    coef, ends = s.coefficients, s.knots[1:]  # (open) each segment ends on the next knot
     for q in rng.normal(size=(25, 2)) * 4:
         full = closest_segments(coef, ends, q)
         t, d = s.closest(q)

@@ -10,7 +10,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from tweenlib import easing
-from tweenlib.easing._core import BLOCK, BUILTINS, definition, kernel
+from tweenlib.easing._core import BLOCK, BUILTINS, kernel
 
 # Ends, the half, its neighbours, the arc joins of bounce, tiny and subnormal values.
 EDGES = np.array(
@@ -110,12 +110,21 @@ def test_factory_and_css_kernels_equal_public(ease: object) -> None:
     assert np.array_equal(_run(ease, UNIT), ease(UNIT))  # type: ignore[operator]
 
 
+def _has_kernel(ease: object) -> bool:
+    """Whether :func:`kernel` gives ``ease`` one (it refuses an easing with no batch formula)."""
+    try:
+        kernel(ease)
+    except TypeError:
+        return False
+    return True
+
+
 def test_every_builtin_function_has_a_registered_kernel() -> None:
-    """Each built-in function has a definition (CSS presets use their own batch formula)."""
-    missing = [
-        n for n, f in BUILTINS.items() if definition(f) is None and not hasattr(f, "_batch")
-    ]
+    """Each built-in function has a definition, or (the CSS presets) a batch formula of its
+    own that ``kernel`` runs; an easing with neither is refused."""
+    missing = [n for n, f in BUILTINS.items() if not _has_kernel(f)]  # (a definition has one)
     assert missing == []
+    assert not _has_kernel(lambda t: t)
 
 
 @given(st.lists(st.floats(0.0, 1.0), min_size=1, max_size=40), st.sampled_from(sorted(BUILTINS)))

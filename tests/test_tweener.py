@@ -473,8 +473,9 @@ def test_batch_lean_path_agrees_with_the_general_path(
         kind = FakeSprite if i % 3 == 0 else SlottedBox if i % 3 == 1 else Box
         fast, slow = kind(), kind()
         props = {"x": 2.0 + i} if i % 2 else {"x": 2.0 + i, "y": -1.0 - i}
-        a = tw.to(fast, props, dur, ease=ease if i % 5 else (lambda t: t * t))
-        tw.to(slow, props, dur, ease=a._ease, on_update=lambda: None)
+        same = ease if i % 5 else (lambda t: t * t)  # the twin gets the very same easing
+        a = tw.to(fast, props, dur, ease=same)
+        tw.to(slow, props, dur, ease=same, on_update=lambda: None)
         pairs.append((fast, slow, a))
     for k, dt in enumerate(steps):
         if k == 3:
