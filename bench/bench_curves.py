@@ -320,17 +320,17 @@ def _constant_speed(ours_cls: Any, P: Any) -> str:
         min_time=0.02,
     )
     start = time.perf_counter()
-    for x in few:
-        adapter.evaluate(float(x))
+    theirs_points = [adapter.evaluate(float(x)) for x in few]
     per_theirs = (time.perf_counter() - start) / PEER_DISTANCES
 
-    # Accuracy: the true arc length (quad) up to the parameter each one returned, vs s.
-    curve = adapter.curve
+    # Accuracy: the true arc length (quad) up to the parameter each one returned, vs s. The
+    # adapter returns points only (its parameter is private): theirs is the parameter of
+    # each point on our curve, the same curve (its closest point, at distance ~1e-15).
+    theirs_t, off = ours.closest(np.array(theirs_points))
+    assert float(np.max(off)) <= 1e-9 * length  # on our curve: the two curves are one
     err = {
         "ours": _quad_error(ours.velocity, ours.t_at_distance(few), few),
-        "theirs": _quad_error(
-            lambda u: curve.evaluate(u, 1), [adapter._s2t(float(x)) for x in few], few
-        ),
+        "theirs": _quad_error(ours.velocity, theirs_t, few),
         "hand": _quad_error(ours.velocity, [hand_one(float(x) / length) for x in few], few),
         "fine": _quad_error(ours.velocity, fine_many(few / length), few),
     }
@@ -388,7 +388,9 @@ def _constant_speed(ours_cls: Any, P: Any) -> str:
         + f"\n\nPer point, ours is {speedup:.3g}× faster than `splines.UnitSpeedAdapter` "
         f"(goal ≥ 1000× at equal or better accuracy: {goal}). Error: |quad arc length to the "
         f"returned parameter − s| over {PEER_DISTANCES} distances, relative to the length "
-        f"{length:.1f}. The peer was timed on {PEER_DISTANCES} points (it costs ~0.1 s each). "
+        f"{length:.1f} (the peer returns points: its parameter is that of its point on our "
+        "curve, the same curve). "
+        f"The peer was timed on {PEER_DISTANCES} points (it costs ~0.1 s each). "
         "Ours inverts the arc length exactly (Newton on per-interval length polynomials, "
         "checked to 1e-14 of the length); the hand-written lookups are floors that return only "
         "a parameter, accurate to the chord table (the ratio for them is against ours "
