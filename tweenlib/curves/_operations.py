@@ -5,7 +5,9 @@ rotation-minimizing frames (:mod:`~tweenlib.curves.frames`).
 
 :class:`CurveOperations` is a base of the curves' shared class (``curves/base.py``): each
 method is a thin door that checks what applies to this curve and hands it to its module,
-so ``base`` keeps evaluation, geometry and arc length, and each operation its own maths.
+so the shared class's own modules keep evaluation (``_evaluation``), arc length
+(``_distances``), the geometric queries (``_queries``) and the editing doors (``_edits``),
+and each operation its own maths.
 """
 
 from __future__ import annotations
@@ -55,7 +57,7 @@ class CurveOperations:
 
         return serialize.to_dict(self)
 
-    # -- intersections, editing, offsets, frames: thin doors to their own modules ----------
+    # -- intersections, offsets, frames: thin doors to their own modules -------------------
     def intersections(self: Operand, other: _Piecewise) -> list[tuple[float, float]]:
         """Sorted ``(t_self, t_other)`` where this 2-D curve crosses or touches ``other``
         (:mod:`tweenlib.curves.intersect`; tangencies included).
