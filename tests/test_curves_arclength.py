@@ -482,3 +482,19 @@ def test_length_in_other_dimensions_matches_quad(dim: int) -> None:
     rng = np.random.default_rng(dim)
     s = HermiteSpline(rng.normal(size=(5, dim)), rng.normal(size=(5, dim)))
     assert s.length == pytest.approx(quad_length(s), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("scale", "rel"), [(2.0**-1000, 1e-14), (2.0**-1060, 2.0**-30), (2.0**1000, 1e-14)]
+)
+def test_a_fresh_length_far_from_one_is_the_scaled_length(scale: float, rel: float) -> None:
+    """A cubic scaled by a power of two has its length scaled by it, even where the rule's
+    products would under- or overflow (a curve 1e-320 long measured 0 before); the point at
+    that length is the end point (``rel``: the precision left in subnormal coordinates)."""
+    pts = [(0.0, 0.0), (1.0, 2.0), (3.0, 1.0), (4.0, 4.0)]
+    unit = CubicBezier(*pts).length
+    c = CubicBezier(*[(x * scale, y * scale) for x, y in pts])
+    assert c.length == pytest.approx(unit * scale, rel=rel)
+    assert c.point_at_distance(c.length) == c(1.0)
+    tiny = CubicBezier((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 5e-324))
+    assert tiny.length == 5e-324 and tiny.point_at_distance(tiny.length) == (0.0, 5e-324)
