@@ -34,7 +34,7 @@ from tweenlib.curves import (
     Spline,
     from_dict,
 )
-from tweenlib.curves.serialize import FORMAT_VERSION, KINDS
+from tweenlib.curves.serialize import FORMAT_VERSION, KINDS, TANGENTS_KIND
 
 small = st.floats(-100.0, 100.0, allow_subnormal=False)
 pt2 = st.tuples(small, small)
@@ -109,13 +109,21 @@ EXAMPLES = [
         times=[0, 1, 3, 3.5],
         constant_speed=True,
     ),
+    HermiteSpline.from_tangents(  # a corner: the from_tangents form
+        [(0, 0), (1, 1), (3, 0)], [(1, 0), (0.3, 0.7), (0, 1)], [(1, 0), (0.7, 0.3), (0, 1)]
+    ),
+    HermiteSpline([(0, 0), (1, 1), (3, 0)], [(1, 0), (0.3, 0.7), (0, 1)]).split(0.3)[1],
+    HermiteSpline([(0, 0), (1, 1), (3, 0)], [(1, 0), (0.3, 0.7), (0, 1)], times=[0, 1, 3])
+    .split(1.7)[0]
+    .reversed(),
 ]
 
 
 @pytest.mark.parametrize("curve", EXAMPLES, ids=lambda c: type(c).__name__)
 def test_every_kind_round_trips_bit_for_bit_through_json(curve: Any) -> None:
     d = curve.to_dict()
-    assert d["version"] == FORMAT_VERSION and KINDS[d["kind"]] is type(curve)
+    assert d["version"] == (2 if d["kind"] == TANGENTS_KIND else 1) <= FORMAT_VERSION
+    assert KINDS[d["kind"]] is type(curve)
     assert json.loads(json.dumps(d)) == d  # plain lists, floats, strings, bools, None
     back = through_json(curve)
     assert_same(curve, back)
@@ -155,8 +163,9 @@ def test_parametric_is_refused_with_the_reason() -> None:
 
 def test_bad_data_is_refused_naming_the_value() -> None:
     good = CatmullRom([(0, 0), (1, 1)]).to_dict()
-    with pytest.raises(ValueError, match=r"version.*got 2"):
-        from_dict({**good, "version": 2})
+    assert from_dict({**good, "version": 2}).to_dict() == good  # a later reader reads it
+    with pytest.raises(ValueError, match=r"version.*got 3"):
+        from_dict({**good, "version": FORMAT_VERSION + 1})
     with pytest.raises(ValueError, match=r"version.*got None"):
         from_dict({k: v for k, v in good.items() if k != "version"})
     with pytest.raises(ValueError, match=r"got 'catmul_rom'; did you mean 'catmull_rom'"):

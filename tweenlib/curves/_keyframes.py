@@ -115,6 +115,44 @@ class KeyTimes:
         """Duration of segment ``i`` (pure Python)."""
         return self._hlist[i]
 
+    def velocity_scales(self) -> tuple[FloatArray, FloatArray]:
+        """``(after, before)`` ``(keys,)``: the widths of the segment leaving and the one
+        arriving at each key, the chain-rule factors from a velocity per unit of time to the
+        outgoing and incoming velocities per unit of ``spline_t``. An open spline's ends
+        have one segment, which stands in for the missing one.
+
+        >>> [a.tolist() for a in KeyTimes("times", [0.0, 1.0, 3.0], 3).velocity_scales()]
+        [[1.0, 2.0, 2.0], [1.0, 1.0, 2.0]]
+        """
+        h = self._h
+        if self.closed:
+            return h, np.roll(h, 1)
+        return np.append(h, h[-1]), np.insert(h, 0, h[0])
+
+    def common_velocities(self, outgoing: FloatArray, incoming: FloatArray) -> FloatArray | None:
+        """The velocities per unit of time ``v`` ``(keys, dim)`` whose scaling by
+        :meth:`velocity_scales` gives ``outgoing`` and ``incoming`` to the bit, or None if
+        no ``v`` does at some key (where the spline's velocity changes, or rounding keeps
+        one side from scaling back): what a constructor taking one velocity a key needs to
+        rebuild them.
+
+        >>> k = KeyTimes("times", [0.0, 0.5, 2.0], 3)  # widths 0.5 and 1.5
+        >>> out, inc = np.array([[1.0], [3.0], [3.0]]), np.array([[1.0], [1.0], [3.0]])
+        >>> k.common_velocities(out, inc).tolist(), k.common_velocities(out, out) is None
+        ([[2.0], [2.0], [2.0]], True)
+        """
+        after, before = (w[:, None] for w in self.velocity_scales())
+        # From either side; each key needs one that scales back to both (-0.0 is not 0.0).
+        from_out, from_in = outgoing / after, incoming / before
+        fits_out, fits_in = (
+            _same_bits(v * after, outgoing) & _same_bits(v * before, incoming)
+            for v in (from_out, from_in)
+        )
+        if not (fits_out | fits_in).all():
+            return None
+        common: FloatArray = np.where(fits_out[:, None], from_out, from_in)
+        return common
+
     def _check(self, time: float) -> float:
         lo, hi = self._list[0], self._list[-1]
         if lo <= time <= hi:
@@ -195,6 +233,14 @@ class KeyTimes:
         i = min(max(int(s), 0), self._n - 1)
         u = s - i
         return self._list[i + 1] if u == 1.0 else self._list[i] + u * self._hlist[i]
+
+
+def _same_bits(a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]:
+    """Per row of two ``(n, dim)`` float arrays: whether they hold the very same floats."""
+    bits_a = np.ascontiguousarray(a, dtype=np.float64).view(np.uint64)
+    bits_b = np.ascontiguousarray(b, dtype=np.float64).view(np.uint64)
+    same: npt.NDArray[np.bool_] = (bits_a == bits_b).all(axis=1)
+    return same
 
 
 class _Keyed(Protocol):

@@ -140,6 +140,11 @@ def split_times(times: FloatArray, i: int, u: float) -> tuple[FloatArray, FloatA
     if u == 0.0:
         return times[: i + 1], times[i:]
     cut = times[i] + u * (times[i + 1] - times[i])
+    if not times[i] < cut < times[i + 1]:  # u within rounding of 0 or 1: no time between
+        raise ValueError(
+            f"spline_t {i + u!r} is too close to a knot to cut: its time {float(cut)!r} "
+            f"rounds onto the knot times ({float(times[i])!r}, {float(times[i + 1])!r})"
+        )
     return np.append(times[: i + 1], cut), np.insert(times[i + 1 :], 0, cut)
 
 
@@ -156,20 +161,28 @@ def hermite_halves(
 
     ``pts``, ``out``, ``inc`` hold the ``n + 1`` knots of the ``n`` segments (a closed
     spline's first knot repeated at the end); ``point``, ``velocity`` are ``P(t)``, ``P'(t)``.
+    Each half is open, so it has one velocity at each end: the entry no segment uses there
+    (incoming at the start, outgoing at the end) repeats it, as in a spline the constructor
+    builds, so a half whose velocities agree everywhere has equal lists.
     """
     if u == 0.0:
-        return (pts[: i + 1], out[: i + 1], inc[: i + 1]), (pts[i:], out[i:], inc[i:])
-    lo, hi = velocity * u, velocity * (1.0 - u)
-    left_out = np.concatenate([out[:i], [out[i] * u, lo]])
-    left_in = np.concatenate([inc[: i + 1], [lo]])
-    right_in = np.concatenate([[hi, inc[i + 1] * (1.0 - u)], inc[i + 2 :]])
-    right_out = np.concatenate([[hi], out[i + 1 :]])
-    if i + 1 == pts.shape[0] - 1:  # the cut segment was the last: its end is the right's end
-        right_out[-1] = right_in[-1]
-    return (
-        (np.concatenate([pts[: i + 1], [point]]), left_out, left_in),
-        (np.concatenate([[point], pts[i + 1 :]]), right_out, right_in),
-    )
+        left = [np.array(a[: i + 1]) for a in (pts, out, inc)]
+        right = [np.array(a[i:]) for a in (pts, out, inc)]
+    else:
+        lo, hi = velocity * u, velocity * (1.0 - u)
+        left = [
+            np.concatenate([pts[: i + 1], [point]]),
+            np.concatenate([out[:i], [out[i] * u, lo]]),
+            np.concatenate([inc[: i + 1], [lo]]),
+        ]
+        right = [
+            np.concatenate([[point], pts[i + 1 :]]),
+            np.concatenate([[hi], out[i + 1 :]]),
+            np.concatenate([[hi, inc[i + 1] * (1.0 - u)], inc[i + 2 :]]),
+        ]
+    for _, half_out, half_in in (left, right):
+        half_in[0], half_out[-1] = half_out[0], half_in[-1]
+    return (left[0], left[1], left[2]), (right[0], right[1], right[2])
 
 
 def split_knots(

@@ -10,14 +10,19 @@ with B = A + U/3 and C = D − V/3 (:meth:`CubicHermite.to_bezier`).
 
 Splines, and the hook the Catmull-Rom / Cardinal / Kochanek–Bartels types build on::
 
-    HermiteSpline(points, velocities, *, closed=False)      # outgoing == incoming
-    HermiteSpline.from_tangents(points, outgoing, incoming, *, closed=False)  # corners
+    HermiteSpline(points, velocities, *, closed=False, times=None)   # outgoing == incoming
+    HermiteSpline.from_tangents(points, outgoing, incoming, *, closed=False, times=None)
     self._init_hermite(points, outgoing, incoming, closed)  # from a subclass __init__
 
 ``points``, ``outgoing``, ``incoming``: (n, dim) arrays (or sequences). Segment i runs from
 points[i] leaving with velocity outgoing[i] to points[(i + 1) % n] arriving with velocity
 incoming[(i + 1) % n]; velocities are dP/d(spline_t), one spline_t unit per segment. Open
 splines have n − 1 segments (incoming[0] and outgoing[n − 1] unused), closed ones n.
+
+Every HermiteSpline, however made (``split``, ``reversed``, ``from_tangents``), has a
+description that rebuilds it bit for bit, which its ``repr`` and ``to_dict()`` give: the
+constructor's where each point has one velocity (:attr:`HermiteSpline.velocities_agree`),
+otherwise ``from_tangents``'s.
 """
 
 from __future__ import annotations
@@ -176,9 +181,7 @@ class HermiteSpline(Keyframed, Spline):
         keys = KeyTimes("times", times, n + 1 if closed else n, bool(closed))
         if vel.shape[0] != n:
             raise ValueError(f"velocities must have one vector per point: {n}, got {vel.shape[0]}")
-        h = keys.widths  # chain rule: per unit of spline_t = h × per unit of time
-        after = h if closed else np.append(h, h[-1])
-        before = np.roll(h, 1) if closed else np.insert(h, 0, h[0])
+        after, before = keys.velocity_scales()  # chain rule: per unit of spline_t = h × per time
         self._init_hermite(points, vel * after[:, None], vel * before[:, None], closed, keys)
         self._given_velocities = read_only(vel)  # per unit of time: the scaled ones are not
 
@@ -189,12 +192,21 @@ class HermiteSpline(Keyframed, Spline):
         incoming: PointsLike,
         *,
         closed: bool = False,
+        times: npt.ArrayLike | None = None,
     ) -> HermiteSpline:
         """A HermiteSpline whose velocity may change at a knot (an animation editor's
         "broken" tangents): segment ``i`` leaves ``points[i]`` with ``outgoing[i]`` and
         arrives at the next point with its ``incoming``, each ``(n, dim)`` like ``points``
-        (open: ``incoming[0]`` and ``outgoing[-1]`` unused). The spline is C0 where the two
-        differ, C1 where they agree. Always a HermiteSpline, also called on a subclass.
+        (open: ``incoming[0]`` and ``outgoing[-1]`` unused, kept as given). The spline is C0
+        where the two differ, C1 where they agree. Always a HermiteSpline, also called on a
+        subclass.
+
+        The velocities are per unit of ``spline_t``, as the :attr:`outgoing` and
+        :attr:`incoming` properties give them, also with ``times`` (as in the constructor:
+        one per point, closed one more), which then only set the keyframe times
+        (``at_time``); so ``from_tangents(**s.from_tangents_args())`` rebuilds any
+        HermiteSpline ``s``. (The constructor's ``velocities`` are per unit of time when it
+        is given times, scaled by the widths of the segments either side.)
 
         >>> s = HermiteSpline.from_tangents(
         ...     [(0, 0), (1, 1), (2, 0)], outgoing=[(1, 0), (0, -1), (0, 0)],
@@ -203,7 +215,11 @@ class HermiteSpline(Keyframed, Spline):
         ((0.0, 1.0), (0.0, -1.0), [0])
         """
         obj = HermiteSpline.__new__(HermiteSpline)
-        obj._init_hermite(points, outgoing, incoming, closed)
+        keys = None
+        if times is not None:
+            n = len(as_points("points", points, 2))
+            keys = KeyTimes("times", times, n + 1 if closed else n, bool(closed))
+        obj._init_hermite(points, outgoing, incoming, closed, keys)
         return obj
 
     def _init_hermite(
@@ -242,7 +258,8 @@ class HermiteSpline(Keyframed, Spline):
 
     @property
     def velocities(self) -> FloatArray:
-        """Read-only outgoing velocities ``(n, dim)`` (equal to the incoming ones here)."""
+        """Read-only outgoing velocities ``(n, dim)`` per unit of ``spline_t``: the
+        :attr:`outgoing` ones (equal to the incoming ones without times)."""
         return self._out
 
     @property
@@ -254,6 +271,28 @@ class HermiteSpline(Keyframed, Spline):
     def incoming(self) -> FloatArray:
         """Read-only velocity arriving at each point ``(n, dim)``."""
         return self._in
+
+    @property
+    def velocities_agree(self) -> bool:
+        """Whether each point has one velocity, its incoming and outgoing ones the same
+        (per unit of time when the spline has times) to the bit, so that the constructor
+        rebuilds it (:meth:`constructor_args`); where they differ, :meth:`from_tangents`
+        does (:meth:`from_tangents_args`).
+
+        >>> s = HermiteSpline([(0, 0), (1, 1), (3, 0)], [(1, 0), (1, 1), (1, 0)])
+        >>> left, right = s.split(1.5)
+        >>> s.velocities_agree, left.velocities_agree, right.velocities_agree
+        (True, True, True)
+        >>> HermiteSpline.from_tangents(s.points, s.outgoing, -s.incoming).velocities_agree
+        False
+        """
+        return self._constructor_velocities() is not None
+
+    def _constructor_velocities(self) -> FloatArray | None:
+        """The ``velocities`` that make the constructor rebuild this spline bit for bit
+        (with its times, if not uniform), or None if there are none."""
+        given: FloatArray | None = getattr(self, "_given_velocities", None)
+        return self._keys.common_velocities(self._out, self._in) if given is None else given
 
     def _make_segment(self, i: int) -> CubicHermite:
         j = (i + 1) % self._pts.shape[0]
@@ -309,21 +348,38 @@ class HermiteSpline(Keyframed, Spline):
     def constructor_args(self) -> dict[str, object]:
         """Keyword arguments that rebuild this spline exactly: ``type(self)(**args)``.
 
-        A spline made with separate outgoing and incoming velocities
-        (:meth:`from_tangents`) has no such arguments: ``TypeError``.
+        A spline whose incoming and outgoing velocities differ somewhere
+        (:attr:`velocities_agree` is False) has none: ``TypeError``; it is rebuilt by
+        ``HermiteSpline.from_tangents(**s.from_tangents_args())``.
 
         >>> HermiteSpline([(0, 0), (1, 0)], [(1, 0), (1, 0)]).constructor_args()["closed"]
         False
         """
-        if not hasattr(self, "_given_velocities"):
+        vel = self._constructor_velocities()
+        if vel is None:
             raise TypeError(
-                f"this {type(self).__name__} was built from separate outgoing and incoming "
-                "velocities, which its constructor does not take"
+                f"this {type(self).__name__} has separate outgoing and incoming velocities, "
+                "which its constructor does not take: HermiteSpline.from_tangents("
+                "**spline.from_tangents_args()) rebuilds it"
             )
+        times = None if self._keys.is_uniform else self._keys.values
+        return {"points": self._pts, "velocities": vel, "closed": self._closed, "times": times}
+
+    def from_tangents_args(self) -> dict[str, object]:
+        """Keyword arguments with which :meth:`from_tangents` rebuilds this spline exactly
+        (any HermiteSpline, whether its velocities agree or not; of a subclass, the same
+        curve as a HermiteSpline): ``points``, ``outgoing``, ``incoming``, ``closed``,
+        ``times`` (None when they are ``0, 1, …``).
+
+        >>> s = HermiteSpline([(0, 0), (1, 1), (3, 0)], [(1, 0), (1, 1), (1, 0)]).reversed()
+        >>> HermiteSpline.from_tangents(**s.from_tangents_args())(0.5) == s(0.5)
+        True
+        """
         times = None if self._keys.is_uniform else self._keys.values
         return {
             "points": self._pts,
-            "velocities": self._given_velocities,
+            "outgoing": self._out,
+            "incoming": self._in,
             "closed": self._closed,
             "times": times,
         }
@@ -334,9 +390,18 @@ class HermiteSpline(Keyframed, Spline):
         return BezierSpline.from_curves(segs, closed=self._closed)
 
     def __repr__(self) -> str:
+        """The call that rebuilds it (``eval`` gives an equal spline): the constructor where
+        the velocities agree, :meth:`from_tangents` where they do not."""
+        pts = self._pts.tolist()
+        times = "" if self._keys.is_uniform else f", times={self._keys.values.tolist()!r}"
+        vel = self._constructor_velocities()
+        if vel is not None:
+            return (
+                f"{type(self).__name__}({pts!r}, {vel.tolist()!r}, closed={self._closed}{times})"
+            )
         return (
-            f"{type(self).__name__}({self._pts.tolist()!r}, outgoing="
-            f"{self._out.tolist()!r}, incoming={self._in.tolist()!r}, closed={self._closed})"
+            f"HermiteSpline.from_tangents({pts!r}, outgoing={self._out.tolist()!r}, "
+            f"incoming={self._in.tolist()!r}, closed={self._closed}{times})"
         )
 
 
