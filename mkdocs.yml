@@ -54,6 +54,12 @@ plugins:
             show_submodules: false
             heading_level: 2
             merge_init_into_class: true
+            # Every class entry lists every public member a user can call on it, also those
+            # from its bases: most come from private ones (the mixins `_controls.Controls`
+            # and `_loops.Loops` of every animation, the Tweener's `_making`, `_finding`,
+            # ..., the curves' `_Piecewise` and `_operations`, `_keyframes.Keyframed`),
+            # which have no entry of their own.
+            inherited_members: true
 
 markdown_extensions:
   - admonition

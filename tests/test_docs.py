@@ -53,3 +53,23 @@ def test_the_reference_covers_every_public_module() -> None:
         )
     ]
     assert [m for m in modules if f"::: {m}\n" not in text] == []
+
+
+def test_the_reference_lists_inherited_members() -> None:
+    """Every class entry lists the members it inherits: the animations' pause, seek, kill,
+    ... come from the private mixins `_controls.Controls` and `_loops.Loops`, the curves'
+    evaluation from `_Piecewise`, which have no entries of their own. The mkdocstrings
+    option is on for the whole site and no reference page turns it off."""
+    import inspect
+
+    import tweenlib.curves
+    import tweenlib.tween
+
+    config = (ROOT / "mkdocs.yml").read_text(encoding="utf-8")
+    assert re.search(r"^ {12}inherited_members: true$", config, re.M)
+    pages = "".join(p.read_text(encoding="utf-8") for p in (DOCS / "reference").glob("*.md"))
+    assert "inherited_members: false" not in pages
+    # what the option is for: these members are defined on private bases only
+    for cls, name in ((tweenlib.tween.Tween, "pause"), (tweenlib.curves.CatmullRom, "length")):
+        owner = next(k for k in inspect.getmro(cls) if name in vars(k))
+        assert owner.__name__.startswith("_") or ("._" in owner.__module__), (cls, owner)
