@@ -125,6 +125,7 @@ class Evaluation(CurveState):
 
     __call__ = evaluate
     point = evaluate
+    """The same as :meth:`evaluate` (and calling the object): the point at the parameter."""
 
     @overload
     def velocity(self, t: float) -> Point: ...

@@ -83,6 +83,7 @@ class Curve(_Piecewise, CurveEdits):
 
     __slots__ = ()
     curve = _Piecewise.evaluate
+    """The same as :meth:`evaluate`: the point at local ``t`` in [0, 1]."""
 
     def closest(self, point: Any) -> Any:
         """The ``t`` of the curve point nearest to ``point`` (a root of (P − q)·P' = 0 or an
@@ -107,6 +108,7 @@ class Spline(_Piecewise, SplineEdits):
     __slots__ = ("_segments",)
     _param = "spline_t"
     spline = _Piecewise.evaluate
+    """The same as :meth:`evaluate`: the point at ``spline_t`` in [0, n_segments]."""
 
     def _init_poly(self, coef: FloatArray, ends: FloatArray, closed: bool = False) -> None:
         if not isinstance(closed, (bool, np.bool_)):

@@ -176,6 +176,7 @@ class RationalCurve:
 
     __call__ = evaluate
     point = evaluate
+    """The same as :meth:`evaluate` (and calling the object): the point at ``t``."""
 
     @overload
     def velocity(self, t: float) -> tuple[float, ...]: ...

@@ -320,8 +320,8 @@ class Approach(Generic[V]):
         self._g, self._targeted = g, True
         return self.value
 
-    #: The ``Motion`` step: ``update(dt, target)``.
     step = update
+    """The ``Motion`` step: ``update(dt, target)``."""
 
     def arrived(self, tolerance: float) -> bool:
         """Whether ``|target − value| <= tolerance`` (Euclidean; every row for arrays)."""

@@ -211,8 +211,8 @@ class MoveToward(Generic[V]):
         value: V = vals.export(kind, x, self._as_list)
         return value
 
-    #: The ``Motion`` step: ``update(dt, target)``.
     step = update
+    """The ``Motion`` step: ``update(dt, target)``."""
 
     def arrived(self, tolerance: float) -> bool:
         """Whether ``|target − value| <= tolerance`` (Euclidean; every row for arrays)."""

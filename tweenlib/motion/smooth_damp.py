@@ -235,6 +235,7 @@ class SmoothDamp(Generic[V]):
         return value
 
     step = update
+    """The ``Motion`` step: ``update(dt, target)``."""
 
     def _update(self, dt: float, target: Any) -> Any:
         kind = self._kind

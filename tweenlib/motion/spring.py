@@ -216,8 +216,8 @@ class Spring(Generic[V]):
         value = vals.export(kind, x, self._as_list)
         return value
 
-    #: The ``Motion`` step: ``update(dt, target)``.
     step = update
+    """The ``Motion`` step: ``update(dt, target)``."""
 
     def _flow(self, dt: float) -> Coefficients:
         """The flow over ``dt``, kept for the next call: games mostly repeat one frame time."""
@@ -241,6 +241,7 @@ class Spring(Generic[V]):
         )
 
     arrived = at_rest
+    """The same as :meth:`at_rest`."""
 
     def __repr__(self) -> str:
         return (
