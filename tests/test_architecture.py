@@ -77,3 +77,95 @@ def test_shared_modules_import_no_layer() -> None:
         tree = ast.parse((PACKAGE / f"{name}.py").read_text())
         used = [m for _, m in _imported(tree) if _layer_of(m) in RANK]
         assert not used, (name, used)
+
+
+# ---------------------------------------------------------------- no private reach
+def _module_name(file: Path) -> str:
+    parts = file.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _is_module(dotted: str) -> bool:
+    """Whether ``dotted`` (``tweenlib....``) names a module or package of the library."""
+    path = ROOT.joinpath(*dotted.split("."))
+    return path.with_suffix(".py").is_file() or (path / "__init__.py").is_file()
+
+
+def _absolute(node: ast.ImportFrom, here: str, is_package: bool) -> str:
+    """The module ``node`` imports from, made absolute (``from . import x`` too)."""
+    if node.level == 0:
+        return node.module or ""
+    base = here.split(".") if is_package else here.split(".")[:-1]
+    base = base[: len(base) - (node.level - 1)]
+    return ".".join([*base, node.module] if node.module else base)
+
+
+def _private_reach(text: str, here: str, is_package: bool = False) -> list[str]:
+    """Where the source ``text`` of module ``here`` takes an underscore-prefixed name from
+    another tweenlib module: an import of it (``from tweenlib.tween.following import
+    _is_attr_goal``) or an attribute of a module it imported (``_values._is_number``). A
+    package-private module itself may be imported (``from tweenlib.batch import
+    _inputs``), and so may its public names (``from tweenlib.tween._lean import
+    BATCH_MIN``)."""
+    tree = ast.parse(text)
+    found: list[str] = []
+    modules: set[str] = set()  # the local names bound to tweenlib modules
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("tweenlib.") and alias.asname:
+                    modules.add(alias.asname)
+        elif isinstance(node, ast.ImportFrom):
+            source = _absolute(node, here, is_package)
+            if source.split(".")[0] != "tweenlib" or source == here:
+                continue
+            for alias in node.names:
+                if _is_module(f"{source}.{alias.name}"):
+                    modules.add(alias.asname or alias.name)
+                elif alias.name.startswith("_") and not alias.name.startswith("__"):
+                    found.append(f"{node.lineno}: imports {alias.name} from {source}")
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in modules
+            and node.attr.startswith("_")
+            and not node.attr.startswith("__")
+        ):
+            found.append(f"{node.lineno}: reads {node.value.id}.{node.attr}")
+    return found
+
+
+def test_no_module_takes_another_modules_private_names() -> None:
+    """docs/architecture.md, "Engine protocols": no module imports or reads another
+    module's underscore-prefixed names; it asks for a public name or protocol instead."""
+    found = [
+        f"{file.relative_to(ROOT)}:{hit}"
+        for file in sorted(PACKAGE.rglob("*.py"))
+        for hit in _private_reach(file.read_text(), _module_name(file), file.name == "__init__.py")
+    ]
+    assert not found, found
+
+
+def test_the_private_reach_check_sees_what_it_refuses() -> None:
+    """The check above on a module written to break the rule and to keep it (so it does not
+    pass by seeing nothing)."""
+    probe = (
+        "from tweenlib.tween.following import FollowMotion, _is_attr_goal\n"
+        "from tweenlib.tween._lean import BATCH_MIN\n"
+        "from tweenlib.batch import _inputs\n"
+        "from tweenlib.motion import _values as vals\n"
+        "import tweenlib.tween._rowset as rowset\n"
+        "from . import _frame, _nothing_here\n"
+        "from ._loops import reach, _private\n"
+        "vals._is_number(1); vals.check_dt(0.1); _inputs.__name__; rowset._hidden\n"
+        "_frame._Frame; self._fine; other._not_a_module\n"
+    )
+    assert sorted(_private_reach(probe, "tweenlib.tween.probe")) == [
+        "1: imports _is_attr_goal from tweenlib.tween.following",
+        "6: imports _nothing_here from tweenlib.tween",
+        "7: imports _private from tweenlib.tween._loops",
+        "8: reads rowset._hidden",
+        "8: reads vals._is_number",
+        "9: reads _frame._Frame",
+    ]

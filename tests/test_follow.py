@@ -1247,7 +1247,7 @@ def test_lean_path_equals_the_general_path_to_the_bit(cfg: dict[str, Any], ops: 
 
 @given(lean_configs, st.lists(st.integers(0, 128).map(lambda k: k / 64.0), max_size=20))
 def test_lean_path_in_a_tweener_equals_the_general_path(cfg: dict[str, Any], dts: list[float]):
-    """Driven by a Tweener (its _sync), the lean frames equal the general ones."""
+    """Driven by a Tweener (its sync), the lean frames equal the general ones."""
     from tweenlib.tween import Tweener
 
     (f, log_f, tf), (g, log_g, tg) = _make_pair(cfg)

@@ -32,6 +32,16 @@ def real(name: str, value: Any) -> float:
     return x
 
 
+def is_number(v: Any) -> bool:
+    """Whether ``v`` is a real number: an int, a float or a numpy scalar of either (a bool
+    is not).
+
+    >>> is_number(2), is_number(np.float32(0.5)), is_number(True), is_number((1.0,))
+    (True, True, False, False)
+    """
+    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+
+
 def is_finite_value(value: Any) -> bool:
     """False if ``value`` is a NaN or infinite number, or a vector (tuple, list, array,
     ``Vector2``...) holding one; True for anything else (a colour name, an object).

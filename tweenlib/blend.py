@@ -18,7 +18,7 @@ from typing import Any, TypeVar, overload
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib._validate import finite_array, knob, real
+from tweenlib._validate import finite_array, is_number, knob, real
 from tweenlib.typing import FloatArray
 
 V = TypeVar("V")
@@ -29,10 +29,6 @@ __all__ = ["blend", "clamp", "inverse_lerp", "lerp", "remap"]
 def _check_scalar(name: str, v: float) -> None:
     if not math.isfinite(v):
         raise ValueError(f"{name} must be finite, got {v!r}")
-
-
-def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
 
 
 @overload
@@ -52,7 +48,7 @@ def lerp(a: Any, b: Any, t: Any) -> Any:
     t = knob(t)
     if isinstance(t, np.ndarray):
         return _lerp_array(a, b, t)
-    if _is_number(a) and _is_number(b):
+    if is_number(a) and is_number(b):
         fa, fb = float(a), float(b)
         _check_scalar("a", fa)
         _check_scalar("b", fb)
@@ -81,7 +77,7 @@ def _lerp_sequence(a: Sequence[Any], b: Any, t: float) -> Any:
     s = 1.0 - t
     out = []
     for i, (x, y) in enumerate(zip(a, b, strict=True)):
-        if not (_is_number(x) and _is_number(y)):
+        if not (is_number(x) and is_number(y)):
             out.append(lerp(x, y, t))  # nested sequences blend component-wise too
             continue
         fx, fy = float(x), float(y)
@@ -118,7 +114,7 @@ def inverse_lerp(a: Any, b: Any, v: Any) -> Any:
     >>> inverse_lerp(10, 20, 25)
     1.5
     """
-    if _is_number(a) and _is_number(b) and _is_number(v):
+    if is_number(a) and is_number(b) and is_number(v):
         fa, fb, fv = real("a", a), real("b", b), real("v", v)
         if fa == fb:
             raise ValueError(f"inverse_lerp needs a != b, got a={a!r}, b={b!r}")
@@ -196,7 +192,7 @@ def blend(values: Sequence[Any], weights: Sequence[float]) -> Any:
     if abs(total - 1.0) > WEIGHT_TOLERANCE:
         raise ValueError(f"blend weights must sum to 1, got weights={ws!r} summing to {total!r}")
     first = vals[0]
-    if all(_is_number(v) for v in vals):
+    if all(is_number(v) for v in vals):
         return math.fsum(
             w * real(f"values[{i}]", v) for i, (w, v) in enumerate(zip(ws, vals, strict=True))
         )

@@ -21,7 +21,7 @@ from tweenlib.curves.frames import FrameTable
 from tweenlib.typing import PointLike
 
 if TYPE_CHECKING:
-    from tweenlib.curves.base import Curve, _Piecewise
+    from tweenlib.curves.base import Curve, Spline
     from tweenlib.curves.bezier import BezierSpline
 
 __all__ = ["CurveOperations", "Operand"]
@@ -58,7 +58,7 @@ class CurveOperations:
         return serialize.to_dict(self)
 
     # -- intersections, offsets, frames: thin doors to their own modules -------------------
-    def intersections(self: Operand, other: _Piecewise) -> list[tuple[float, float]]:
+    def intersections(self: Operand, other: Curve | Spline) -> list[tuple[float, float]]:
         """Sorted ``(t_self, t_other)`` where this 2-D curve crosses or touches ``other``
         (:mod:`tweenlib.curves.intersect`; tangencies included).
 
@@ -67,9 +67,9 @@ class CurveOperations:
         ...     QuadraticBezier((0, 1), (1, -1), (2, 1)))
         [(0.1464466094067262, 0.1464466094067262), (0.8535533905932737, 0.8535533905932737)]
         """
-        from tweenlib.curves.base import _Piecewise  # (base imports this module)
+        from tweenlib.curves.base import Curve, Spline  # (base imports this module)
 
-        if not isinstance(other, _Piecewise):
+        if not isinstance(other, (Curve, Spline)):
             raise TypeError(f"other must be a Curve or Spline, got {other!r}")
         intersect.check_planar("the curve", self)
         intersect.check_planar("other", other)

@@ -28,7 +28,7 @@ import math
 import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol, overload
+from typing import Any, Protocol, overload, runtime_checkable
 
 import numpy as np
 import numpy.typing as npt
@@ -53,6 +53,17 @@ class Easing(Protocol):
     def __call__(self, t: float, /) -> float: ...
     @overload
     def __call__(self, t: npt.NDArray[Any], /) -> FloatArray: ...
+
+
+@runtime_checkable
+class ArrayFormula(Protocol):
+    """An easing object that offers its array formula to :func:`kernel`: the factory easings
+    (:class:`Made`), CSS ``cubic-bezier``/``steps``, Flash's eases, ``linear()``."""
+
+    def array_formula(self, t: FloatArray, /) -> FloatArray:
+        """``ease(t)`` for a float64 array ``t`` already in [0, 1], without checks (the
+        public call checks and clamps first)."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -306,10 +317,13 @@ class Made:
     exact at both ends.
     """
 
-    __slots__ = ("_batch", "_fast", "_name")
+    __slots__ = ("_fast", "_name", "array_formula")
 
     def __init__(self, name: str, fast: Scalar, batch: Batch) -> None:
-        self._name, self._fast, self._batch = name, fast, batch
+        self._name, self._fast = name, fast
+        #: The array formula on a float64 array already in [0, 1], unchecked
+        #: (:class:`ArrayFormula`: what :func:`kernel` compiles).
+        self.array_formula = batch
 
     @overload
     def __call__(self, t: float, /) -> float: ...
@@ -318,7 +332,7 @@ class Made:
     def __call__(self, t: Any, /) -> Any:
         if type(t) is float and 0.0 < t < 1.0:
             return self._fast(t)
-        return other(t, self, self._batch)
+        return other(t, self, self.array_formula)
 
     def __repr__(self) -> str:
         return self._name
@@ -445,8 +459,7 @@ def kernel(ease: object) -> Kernel:
     found = definition(ease)
     if found is not None:
         return found.kernel
-    batch = getattr(ease, "_batch", None)  # Made, CubicBezier and Steps carry theirs
-    if batch is None:
+    if not isinstance(ease, ArrayFormula):  # (Made, CubicBezier, Steps, Flash, linear())
         raise TypeError(f"ease has no batch kernel, got {short(ease)}")
-    made = from_batch(batch)
+    made = from_batch(ease.array_formula)
     return made

@@ -77,7 +77,7 @@ class CubicBezier:
         if type(t) is float and 0.0 < t < 1.0:
             u = self._solve(t)
             return ((self._ay * u + self._by) * u + self._cy) * u
-        return other(t, self, self._batch)
+        return other(t, self, self.array_formula)
 
     def _solve(self, t: float) -> float:
         """The ``u`` in [0, 1] with ``x(u) = t``: Newton, then bisection if Newton stalls."""
@@ -111,7 +111,9 @@ class CubicBezier:
                 hi = mid
         return 0.5 * (lo + hi)
 
-    def _batch(self, t: FloatArray) -> FloatArray:
+    def array_formula(self, t: FloatArray, /) -> FloatArray:
+        """The curve's ``y`` at each ``x = t`` of a float64 array already in [0, 1], without
+        checks (:class:`~tweenlib.easing._core.ArrayFormula`: what ``kernel`` compiles)."""
         u = self._solve_batch(t)
         return pin_ends(t, ((self._ay * u + self._by) * u + self._cy) * u)
 
@@ -208,13 +210,15 @@ class Steps:
     def __call__(self, t: Any, /) -> Any:
         if type(t) is float and 0.0 <= t <= 1.0:
             return self._fast(t)
-        return validated(t, self._fast, self._batch)
+        return validated(t, self._fast, self.array_formula)
 
     def _fast(self, t: float) -> float:
         step = int(t * self.n) + self._lift  # int() is floor for t >= 0
         return (step if step < self._jumps else self._jumps) / self._jumps
 
-    def _batch(self, t: FloatArray) -> FloatArray:
+    def array_formula(self, t: FloatArray, /) -> FloatArray:
+        """The step at each ``t`` of a float64 array already in [0, 1], without checks
+        (:class:`~tweenlib.easing._core.ArrayFormula`: what ``kernel`` compiles)."""
         step = np.floor(t * self.n) + self._lift
         out: FloatArray = np.minimum(step, self._jumps) / self._jumps
         return out

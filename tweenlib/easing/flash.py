@@ -75,7 +75,9 @@ class Flash:
             g = g + (g * k / n - g) * -p
         return float(min(g, 1.0))
 
-    def _batch(self, t: FloatArray) -> FloatArray:
+    def array_formula(self, t: FloatArray, /) -> FloatArray:
+        """The ease at each ``t`` of a float64 array already in [0, 1], without checks
+        (:class:`~tweenlib.easing._core.ArrayFormula`: what ``kernel`` compiles)."""
         n, p = self.count, self.period
         x = t * n
         k = np.ceil(x)
@@ -94,7 +96,7 @@ class Flash:
     @overload
     def __call__(self, t: npt.NDArray[Any], /) -> FloatArray: ...
     def __call__(self, t: Any, /) -> Any:
-        return validated(t, self._fast, self._batch)
+        return validated(t, self._fast, self.array_formula)
 
     def __repr__(self) -> str:
         return f"flash({self.shape!r}, {self.count!r}, {self.period!r})"

@@ -89,7 +89,7 @@ class PiecewiseLinear:
     def __call__(self, t: Any, /) -> Any:
         if type(t) is float and 0.0 <= t <= 1.0:
             return self._fast(t)
-        return validated(t, self._fast, self._batch)
+        return validated(t, self._fast, self.array_formula)
 
     @overload
     def at(self, x: float) -> float: ...
@@ -123,8 +123,10 @@ class PiecewiseLinear:
         ya = ys[i]
         return ya + (x - xa) / (xb - xa) * (ys[i + 1] - ya)
 
-    def _batch(self, t: FloatArray) -> FloatArray:
-        """The output at each ``t`` in [0, 1] (the public array path and the kernel)."""
+    def array_formula(self, t: FloatArray, /) -> FloatArray:
+        """The output at each ``t`` of a float64 array already in [0, 1], without checks
+        (the public array path after its check, and, as
+        :class:`~tweenlib.easing._core.ArrayFormula`, what ``kernel`` compiles)."""
         if self._interp:
             out: FloatArray = np.interp(t, self._xa, self._ya)
             return out

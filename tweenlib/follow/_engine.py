@@ -2,7 +2,7 @@
 set-up, the phase model on floats and the per-frame paths (internal base class).
 
 Most frames of a running follower are plain: moving forwards, inside its run, no control
-since the last frame. ``update`` and the Tweener's ``_sync`` take a lean path for them (the
+since the last frame. ``update`` and the Tweener's ``sync`` take a lean path for them (the
 engine's general path for everything else: the first frame, the end, controls, a gone
 target): the same arithmetic as the general path, the same events in the same order, the
 same writes, minus the engine's loop and start/end bookkeeping that cannot matter then; on
@@ -104,7 +104,7 @@ class FollowerEngine(Animation):
     _plain: bool  # a tweenlib path and no ease: _plain_frame applies
     _quick: bool  # ... and no events to look for
     _look_on: bool  # an angle or a lateral offset to compute each frame
-    _lean: bool  # True while a frame may take the lean path (see _sync)
+    _lean: bool  # True while a frame may take the lean path (see sync)
     _general: bool  # frame_policy="general": never the lean path, the path's public calls
     _general_frames: int  # frames run on the engine's general path (PathFollower.general_frames)
     _phi: float
@@ -273,7 +273,7 @@ class FollowerEngine(Animation):
         """Advance by ``dt`` seconds; see :meth:`Animation.update
         <tweenlib.tween.Animation.update>` (the leftover time is returned).
 
-        A running root follower takes the lean path of :meth:`_sync` here, after the checks
+        A running root follower takes the lean path of :meth:`sync` here, after the checks
         the general ``update`` would pass in that state (``_lean``: not done, not killed,
         playing forwards; ``dt`` a positive finite float; no parent, no Tweener).
 
@@ -292,7 +292,7 @@ class FollowerEngine(Animation):
             and self._driver is None
         ):
             b = self._base + self._rate * (self._clock.advance(dt) - self._t0)
-            if self._quick and self._time < b < self._total:  # _sync's lean path, inlined
+            if self._quick and self._time < b < self._total:  # sync's lean path, inlined
                 obj = self._ref() if self._has_target else None
                 if not (self._has_target and (obj is None or (self._alive and not obj.alive()))):
                     self._plain_frame(b)
@@ -300,13 +300,13 @@ class FollowerEngine(Animation):
                         self._write(obj)
                     return 0.0
             sink: list[Event] = []
-            left = self._sync(sink)
+            left = self.sync(sink)
             if sink:
                 fire(sink)
             return left
         return super().update(dt)
 
-    def _sync(self, sink: Sink) -> float:
+    def sync(self, sink: Sink) -> float:
         """Render up to the clock's time; the lean path for the common frame, else the
         engine's general path.
 
@@ -331,7 +331,7 @@ class FollowerEngine(Animation):
                     return 0.0
                 # (its target is gone: the general path below kills the follower)
         self._general_frames += 1
-        left = super()._sync(sink)
+        left = super().sync(sink)
         self._lean = (
             self._started
             and not (self._finished or self._killed or self._general)
@@ -342,7 +342,7 @@ class FollowerEngine(Animation):
     def _advance(self, b: float, sink: Sink) -> None:
         """The lean frame to local time ``b`` (without the target's write)."""
         if self._plan.wanted and sink is not None:
-            ks = 1.0 / self._rate  # the keys _sync gives the events
+            ks = 1.0 / self._rate  # the keys sync gives the events
             self._record(self._time, b, sink, self._t0 - self._base * ks, ks)
         if self._plain:
             self._plain_frame(b)
@@ -398,14 +398,14 @@ class FollowerEngine(Animation):
             return None
         return obj
 
-    def _render(self, a: float, b: float, fwd: bool, sink: Sink, k0: float, ks: float) -> None:
+    def render(self, a: float, b: float, fwd: bool, sink: Sink, k0: float, ks: float) -> None:
         if not self._killed:
             self._target()  # a gone target kills before any event is recorded
         if self._killed:
             return
         if sink is not None and a != b and self._plan.wanted:
             self._record(a, b, sink, k0, ks)
-        super()._render(a, b, fwd, sink, k0, ks)
+        super().render(a, b, fwd, sink, k0, ks)
 
     def _record(self, a: float, b: float, sink: list[Event], k0: float, ks: float) -> None:
         """Append the events crossed moving local time from ``a`` to ``b`` to ``sink``,
@@ -413,7 +413,7 @@ class FollowerEngine(Animation):
         lo, hi = min(a, b), max(a, b)
         for phi, fn in self._plan.events(self._phase_at(a), self._phase_at(b)):
             t = min(max(self._time_of(phi), lo), hi)
-            sink.append((k0 + ks * t, len(sink), self, self._gen, fn))
+            sink.append((k0 + ks * t, len(sink), self, self.generation, fn))
 
     def _settle(self, t: float, sink: Sink) -> None:
         self._place(self._phase_at(t), t)

@@ -167,7 +167,7 @@ class PathFollower(FollowerEngine):
         self._quick = self._plain and not self._plan.wanted  # ... and no events to look for
         self._look_on = self._lateral != 0.0 or self._rotate
         super().__init__(self._trip_time(0.0), on_complete=on_complete)
-        self._lean = False  # see _sync: True while a frame may take the lean path
+        self._lean = False  # see sync: True while a frame may take the lean path
         self._general_frames = 0
         self._place(self._phi_start)
 
@@ -176,7 +176,7 @@ class PathFollower(FollowerEngine):
         """Back to the start (``start``, at the current speed), playing forwards; no callbacks
         (a follower has no delay and reads nothing from its target: the flags are
         :meth:`Animation.restart <tweenlib.tween.Animation.restart>`'s)."""
-        self._root_only("restart()")
+        self.check_root("restart()")
         self._phi_base, self._t_base = self._phi_start, 0.0
         self._set_cycle(self._trip_time(0.0))
         super().restart(include_delay, refresh)
@@ -197,7 +197,7 @@ class PathFollower(FollowerEngine):
                 f"speed cannot be set on a follower made with duration={self._leg_time!r}, "
                 f"got speed={value!r}"
             )
-        self._root_only("setting speed")
+        self.check_root("setting speed")
         state = self._speed_state(value)  # validates first: a failed call changes nothing
         self._phi_base, self._t_base = self._phi, self._time
         self._speed, self._sign, self._leg_time = state
@@ -216,7 +216,7 @@ class PathFollower(FollowerEngine):
         >>> f.seek_distance(7.5); f.position, f.remaining
         ((7.5, 0.0), 2.5)
         """
-        self._root_only("seek_distance()")
+        self.check_root("seek_distance()")
         d = real("distance", distance)
         if not 0.0 <= d <= self._length:
             raise ValueError(f"distance must be in [0, length {self._length!r}], got {distance!r}")

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tweenlib._validate import finite_array, non_negative, positive, real, short
+from tweenlib._validate import finite_array, is_number, non_negative, positive, real, short
 
 NUM, SEQ, ARR, OBJ = "num", "seq", "arr", "obj"
 
@@ -39,13 +39,9 @@ def check_dt(dt: Any) -> float:
     return non_negative("dt", dt)
 
 
-def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
-
-
 def kind_of(name: str, value: Any) -> str:
     """The kind of ``value`` (``NUM``, ``SEQ``, ``ARR`` or ``OBJ``); TypeError if it has none."""
-    if _is_number(value) or (isinstance(value, np.ndarray) and value.ndim == 0):
+    if is_number(value) or (isinstance(value, np.ndarray) and value.ndim == 0):
         return NUM  # a 0-d array is a number (it comes back as a float)
     if isinstance(value, (tuple, list)):
         return SEQ

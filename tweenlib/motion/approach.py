@@ -24,7 +24,7 @@ from typing import Any, Generic, TypeVar, cast, overload
 import numpy as np
 import numpy.typing as npt
 
-from tweenlib._validate import finite_array, non_negative, positive, real
+from tweenlib._validate import finite_array, is_number, non_negative, positive, real
 from tweenlib.interpolate import interpolate, lerp_color, parse_color, shortest_angle, to_hex
 from tweenlib.interpolate.color import read_color
 from tweenlib.motion import _values as vals
@@ -329,8 +329,8 @@ class Approach(Generic[V]):
         if isinstance(self._x, np.ndarray) or isinstance(self._g, np.ndarray):
             gap = self._g - np.asarray(self._x, dtype=np.float64)
             return bool(np.all(np.sqrt(np.sum(gap * gap, axis=-1)) <= tol))
-        xs = (self._x,) if vals._is_number(self._x) else tuple(self._x)
-        gs = (self._g,) if vals._is_number(self._g) else tuple(self._g)
+        xs = (self._x,) if is_number(self._x) else tuple(self._x)
+        gs = (self._g,) if is_number(self._g) else tuple(self._g)
         return math.dist([float(c) for c in xs], [float(c) for c in gs]) <= tol
 
 

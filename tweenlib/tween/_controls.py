@@ -19,13 +19,12 @@ from typing import TYPE_CHECKING, Any
 from tweenlib._validate import non_negative, real
 from tweenlib.tween._loops import Loops
 from tweenlib.tween.clock import Clock, Event, fire, raise_all
+from tweenlib.tween.engine import Driver, Sink
 
 if TYPE_CHECKING:
     from tweenlib.tween.animation import Animation
 
-__all__ = ["Controls"]
-
-Sink = list[Event] | None
+__all__ = ["Controls", "Sink"]
 
 
 class Controls(Loops):
@@ -37,7 +36,6 @@ class Controls(Loops):
         "_completed",
         "_driver",
         "_finished",
-        "_gen",
         "_killed",
         "_lag",
         "_on_interrupt",
@@ -50,6 +48,7 @@ class Controls(Loops):
         "_started",
         "_t0",
         "_time",
+        "generation",
     )
 
     if TYPE_CHECKING:  # (set in Animation.__init__; the rendering lives in Animation)
@@ -58,8 +57,8 @@ class Controls(Loops):
         _completed: bool
         _finished: bool
         _killed: bool
-        _gen: int
-        _driver: Any
+        generation: int
+        _driver: Driver | None
         _clock: Clock
         _t0: float
         _base: float
@@ -72,10 +71,12 @@ class Controls(Loops):
         _on_kill: Callable[[], Any] | None
         _on_interrupt: Callable[[], Any] | None
 
-        def _render(
+        def render(
             self, a: float, b: float, fwd: bool, sink: Sink, k0: float, ks: float
         ) -> None: ...
-        def _walk(self) -> Iterator[Animation]: ...
+        def walk(self) -> Iterator[Animation]: ...
+        def sync(self, sink: Sink) -> float: ...
+        def attach(self, driver: Driver, clock: Clock) -> None: ...
         def _now_time(self) -> float: ...
         def _forget_reads(self) -> None: ...
 
@@ -109,7 +110,7 @@ class Controls(Loops):
         p = real("progress", value)
         if not 0.0 <= p <= 1.0:
             raise ValueError(f"progress must be in [0, 1], got {value!r}")
-        self._root_only("progress")
+        self.check_root("progress")
         if self._active < math.inf:
             t = self._delay + p * self._active
         elif self._cycle < math.inf:  # repeat=-1: within the current loop
@@ -166,7 +167,7 @@ class Controls(Loops):
     def reversed(self, value: bool) -> None:
         if not isinstance(value, bool):
             raise TypeError(f"reversed must be a bool, got {value!r}")
-        self._root_only("reversed")
+        self.check_root("reversed")
         if value != self._reversed:
             self._set_direction(value)
 
@@ -182,13 +183,13 @@ class Controls(Loops):
 
     @time_scale.setter
     def time_scale(self, value: float) -> None:
-        self._root_only("time_scale")
+        self.check_root("time_scale")
         scale = non_negative("time_scale", value)
         self._leave_fast()
         lag = self._lag
         if lag is None and not (self._finished or self._killed) and self._rate != 0.0:
             # The clock may be ahead of the last render (an update under way): the time
-            # up to it belongs to the old rate; _sync renders it with the old rate's keys.
+            # up to it belongs to the old rate; sync renders it with the old rate's keys.
             raw = self._base + self._rate * (self._clock.now - self._t0)
             ahead = min(max(raw, 0.0), self._total)
             if ahead != self._time:
@@ -200,7 +201,10 @@ class Controls(Loops):
         self._set_rate()
 
     # ------------------------------------------------------------------ controls
-    def _root_only(self, what: str) -> None:
+    def check_root(self, what: str) -> None:
+        """``RuntimeError`` naming ``what`` if this animation is nested in another: only a
+        root is controlled on its own (engine protocol: a playhead tween checks the
+        animation it is given; not for games)."""
         if self._parent is not None:
             raise RuntimeError(
                 f"{what} on a {type(self).__name__} nested in a {type(self._parent).__name__}: "
@@ -219,18 +223,42 @@ class Controls(Loops):
     def _revive(self) -> None:
         """After a control that lets a finished animation move again, re-list it."""
         if self._driver is not None:
-            self._driver._relist(self)
+            self._driver.relist(self)
+
+    def set_parent(self, parent: Animation) -> None:
+        """Be a child of ``parent`` from now on: it drives this animation and takes the
+        controls (engine protocol: what a composite calls on each animation it adopts, once
+        it has checked it is free; not for games)."""
+        self._parent = parent
+
+    def _grew(self, child: Animation) -> None:
+        """This composite was given ``child`` and it and its parents may end later now:
+        those that had completed have not; a finished root plays on from where it stopped
+        (not from where its clock is), and its driver indexes the new child."""
+        node: Controls = self
+        while True:
+            if node._time < node._total:
+                node._completed = False
+            if node._parent is None:
+                break
+            node = node._parent
+        if node._finished and not node._reversed and node._time < node._total:
+            node._rebase()
+            node._finished = False
+            node._revive()
+        if node._driver is not None:  # running in a Tweener: it should know the new tweens
+            node._driver.register(child)
 
     def pause(self) -> None:
         """Stop the clock of this animation (values stay where they are)."""
-        self._root_only("pause()")
+        self.check_root("pause()")
         self._rebase()
         self._paused = True
         self._set_rate()
 
     def resume(self) -> None:
         """Continue after :meth:`pause`."""
-        self._root_only("resume()")
+        self.check_root("resume()")
         self._rebase()
         self._paused = False
         self._set_rate()
@@ -245,9 +273,9 @@ class Controls(Loops):
         >>> tw.value, tw.reversed
         (7.5, False)
         """
-        self._root_only("play()")
+        self.check_root("play()")
         if from_ is not None:
-            self.seek(self._time_arg("from_", from_))
+            self.seek(self.check_time("from_", from_))
         self._paused = False
         self._set_direction(False)
 
@@ -266,9 +294,9 @@ class Controls(Loops):
         >>> _ = tw.update(1.0); seen, tw.done
         (['back'], True)
         """
-        self._root_only("reverse()")
+        self.check_root("reverse()")
         if from_ is not None:
-            self.seek(self._time_arg("from_", from_))
+            self.seek(self.check_time("from_", from_))
         self._paused = False
         self._set_direction(True)
 
@@ -281,9 +309,10 @@ class Controls(Loops):
         if not self._finished:
             self._revive()
 
-    def _time_arg(self, name: str, value: Any) -> float:
+    def check_time(self, name: str, value: Any) -> float:
         """``value`` as a local time in ``[0, total_duration]``, or an error naming ``name``
-        (a timeline also takes labels)."""
+        (a timeline also takes labels). Engine protocol: what ``seek``, ``play`` and a
+        playhead tween check their times with; not for games."""
         t = non_negative(name, value)
         if t > self._total:
             raise ValueError(f"{name} must be <= total_duration {self._total!r}, got {value!r}")
@@ -302,29 +331,32 @@ class Controls(Loops):
         >>> tw.seek(0.25); tw.value
         2.5
         """
-        self._root_only("seek()")
-        t = self._time_arg("time", time)
+        self.check_root("seek()")
+        t = self.check_time("time", time)
         if not isinstance(fire_callbacks, bool):
             raise TypeError(f"fire_callbacks must be a bool, got {fire_callbacks!r}")
         self._leave_fast()
         self._bump()
         sink: list[Event] | None = [] if fire_callbacks else None
-        self._scrub(t, sink)
+        self.scrub(t, sink)
         if sink:
             fire(sink)
 
-    def _scrub(self, t: float, sink: Sink) -> None:
+    def scrub(self, t: float, sink: Sink) -> float:
         """Move the playhead of this root animation to local time ``t`` at once (a seek's
         work; a playhead tween's each update), recording the callbacks passed in ``sink``
-        keyed by local time (negated going backwards, so they sort in the order met)."""
+        keyed by local time (negated going backwards, so they sort in the order met);
+        return the local time it moved from. Engine protocol: ``t`` is not checked (a
+        game calls :meth:`seek`)."""
         self._leave_fast()
         a = self._time
         fwd = t >= a
-        self._render(a, t, fwd, sink, 0.0, 1.0 if fwd else -1.0)
+        self.render(a, t, fwd, sink, 0.0, 1.0 if fwd else -1.0)
         self._finished = (t <= 0.0) if self._reversed else (t >= self._total)
         self._rebase()
         if not self._finished:
             self._revive()
+        return a
 
     def restart(self, include_delay: bool = False, refresh: bool = False) -> None:
         """Back to the start (values restored), playing forwards, unpaused; no callbacks.
@@ -342,7 +374,7 @@ class Controls(Loops):
         >>> tw.restart(include_delay=True); tw.elapsed
         0.0
         """
-        self._root_only("restart()")
+        self.check_root("restart()")
         for name, flag in (("include_delay", include_delay), ("refresh", refresh)):
             if not isinstance(flag, bool):
                 raise TypeError(f"{name} must be a bool, got {flag!r}")
@@ -352,7 +384,7 @@ class Controls(Loops):
         self._bump()
         if refresh:
             self.invalidate()
-        self._render(self._time, 0.0, False, None, 0.0, -1.0)
+        self.render(self._time, 0.0, False, None, 0.0, -1.0)
         self._reset_tree()
         if not include_delay:
             self._time = self._delay  # just before on_start, as arriving back at it
@@ -376,11 +408,11 @@ class Controls(Loops):
         75.0
         """
         self._leave_fast()
-        for anim in self._walk():
+        for anim in self.walk():
             anim._forget_reads()
 
     def _reset_tree(self) -> None:
-        for anim in self._walk():
+        for anim in self.walk():
             anim._reset_state()
 
     def kill(self) -> None:
@@ -411,7 +443,7 @@ class Controls(Loops):
         fns = [fn for fn in (self._on_interrupt if interrupted else None, self._on_kill) if fn]
         if sink is not None:
             for fn in fns:
-                sink.append((key, len(sink), self, self._gen, fn))
+                sink.append((key, len(sink), self, self.generation, fn))
             return
         errors: list[Exception] = []
         for fn in fns:
@@ -424,8 +456,8 @@ class Controls(Loops):
 
     def _bump(self) -> None:
         """Invalidate callbacks already recorded for this animation and its children."""
-        for anim in self._walk():
-            anim._gen += 1
+        for anim in self.walk():
+            anim.generation += 1
 
     def _leave_fast(self) -> None:
         """Hook for animations with a driver fast path (they resync their state)."""

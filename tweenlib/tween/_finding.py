@@ -96,7 +96,7 @@ class TweenFinding:
                     count += 1
                 elif paths & set(node.props):
                     if isinstance(node, PropTween):
-                        node._drop_props(paths)
+                        node.drop_props(paths)
                     else:
                         node.kill()
                     count += 1
@@ -106,7 +106,7 @@ class TweenFinding:
         """The running nodes of ``target`` (None: of every target) indexed here, of the
         animations with ``tag`` (None: any)."""
         nodes = self._targets.nodes() if target is None else self._targets.of(target)
-        live = [node for node in nodes if not node._killed and not node.done]
+        live = [node for node in nodes if not node.killed and not node.done]
         if tag is None:
             return live
         return [node for node in live if self._tags.tag_of(_root_of(node)) == tag]
@@ -123,15 +123,8 @@ class TweenFinding:
         at ``key``, the start)."""
         paths = set(tw.props)
         for other in self._targets.of(tw.target):
-            if (
-                other is tw
-                or not isinstance(other, PropTween)
-                or other._killed
-                or not other._started
-                or other._completed
-            ):
-                continue
-            other._drop_props(paths, sink, key)
+            if other is not tw and isinstance(other, PropTween):
+                other.yield_props(paths, sink, key)
 
     def _tagged(self, tag: str) -> list[Any]:
         """The live animations, follows and groups with ``tag``, here and in the groups."""
@@ -145,7 +138,7 @@ class TweenFinding:
         if isinstance(item, TweenFinding):  # a group (Tweener is the only TweenFinding)
             return item._driver is self
         listed: Any = self._listed.get(id(item))
-        return listed is item and not listed._killed
+        return listed is item and not listed.killed
 
     def _groups(self) -> list[TweenFinding]:
         return [batch for batch in self._batches if isinstance(batch, TweenFinding)]
@@ -154,7 +147,7 @@ class TweenFinding:
     def _kill_root(node: Any) -> None:
         """Kill the animation this Tweener drives that ``node`` is (or is nested in)."""
         anim = _root_of(node)
-        if not anim._killed:
+        if not anim.killed:
             anim.kill()
 
 

@@ -49,6 +49,7 @@ class FrameUpdate:
         _rows: LeanRows
         _typed: TypedRows
         _listed: dict[int, Any]
+        _orders: dict[int, int]
         _listed_peak: int
         _pending: list[Any]
         _updating: bool
@@ -151,7 +152,7 @@ class FrameUpdate:
         if self._typed:
             fell += self._typed.run(now, broken)
         for tw in fell:
-            tw._fast = False
+            tw.on_rows = False  # (engine protocol: the Tweener marks its rows' tweens)
         for tw, exc in broken:
             failed(tw, exc)
         return self._in_order(fell)
@@ -163,7 +164,7 @@ class FrameUpdate:
         """Render the general-path animations to this clock's time; events go to ``sink``."""
         for anim in order:  # in the order added: equal-time events keep that order
             try:
-                anim._sync(sink)
+                anim.sync(sink)  # (engine protocol: Runnable)
             except Exception as exc:  # isolated: the others finish the frame
                 failed(anim, exc)
 
@@ -218,7 +219,7 @@ class FrameUpdate:
         one is left to its parent: it ends silently when its time comes)."""
         for node in self._targets.take_dead():
             root = id(node) in self._listed and self._listed[id(node)] is node
-            if root and not node._killed:
+            if root and not node.killed:
                 node.kill()
         if not self._updating and (self._paused or self._scale == 0.0):
             self._tidy(self._slow)  # a frame that does not run still lets them go
@@ -226,14 +227,21 @@ class FrameUpdate:
     def _in_order(self, fell: list[PropTween]) -> list[Any]:
         """The general-path animations, with the tweens that fell off the lean path merged
         in, sorted by the order they were added."""
+        if not (self._unsorted or fell):
+            return self._slow
+        orders = self._orders
+
+        def added(anim: Any) -> int:
+            return orders[id(anim)]
+
         if self._unsorted:
-            self._slow.sort(key=_added)
+            self._slow.sort(key=added)
             self._unsorted = False
         if not fell:
             return self._slow
         order = list(self._slow)
         for tw in fell:
-            bisect.insort(order, tw, key=_added)
+            bisect.insort(order, tw, key=added)
         return order
 
     def _tidy(self, order: list[Any]) -> None:
@@ -241,13 +249,16 @@ class FrameUpdate:
         path, list the ones added during the update."""
         keep = []
         for anim in order:
+            # (the one private read across classes left, of every listed item each frame:
+            # the killed and done properties would be two calls; docs/architecture.md,
+            # "Engine protocols")
             if anim._killed or anim._finished:
                 self._forget(anim)
                 continue
-            fast = anim._fast_rows() if type(anim) is PropTween and anim._lean_ok else None
-            if fast is not None:
+            fast = anim.lean_rows() if type(anim) is PropTween and anim.lean_ok else None
+            if fast is not None:  # (engine protocol: PropTween's lean_ok, lean_rows, on_rows)
                 typed, rows = fast
-                anim._fast = True
+                anim.on_rows = True
                 lean = self._typed if typed else self._rows
                 for row in rows:
                     lean.add(row)
@@ -255,7 +266,7 @@ class FrameUpdate:
                 keep.append(anim)
         if self._pending:
             for anim in self._pending:
-                if anim._killed:
+                if anim.killed:
                     self._forget(anim)
                 else:
                     keep.append(anim)
@@ -271,6 +282,7 @@ class FrameUpdate:
             self._batches = [batch for batch in self._batches if not batch.killed]
         if self._listed_peak >= COMPACT_MIN and len(self._listed) * 4 < self._listed_peak:
             self._listed = dict(self._listed)  # dicts keep their size after deletions
+            self._orders = dict(self._orders)
             self._listed_peak = len(self._listed)
 
 
@@ -293,7 +305,3 @@ class _Frame:
     def close(self) -> None:
         for group in self.opened:
             group._close_group()
-
-
-def _added(anim: Any) -> int:
-    return anim._order  # type: ignore[no-any-return]

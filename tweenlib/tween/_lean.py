@@ -1,7 +1,7 @@
 """The Tweener's lean path for plain float attribute tweens (internal).
 
 A row is ``(tween, ref, name, t_act, duration, a, b, ease, check_alive)``, one per attribute
-of a tween (see ``PropTween._fast_rows``); the rows of one tween share its time and target,
+of a tween (see ``PropTween.lean_rows``); the rows of one tween share its time and target,
 so they fall together. Each frame, for every row: ``u = now − t_act``; while
 ``u < duration`` write ``(1 − e)·a + e·b`` with ``e = ease(u / duration)`` to
 ``ref().<name>``; otherwise (the end, a gone target) the row *falls* back to its tween.

@@ -97,7 +97,7 @@ class TweenMaking:
                     other.kill()
         elif policy == "none":
             for tw in tweens:
-                tw._hook = _no_overwrite
+                tw.overwrite_hook = _no_overwrite
         self.add(anim, tag=tag)
         return anim
 

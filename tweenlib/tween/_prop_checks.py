@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from tweenlib._validate import choice
 from tweenlib.tween.props import get_path, parse_relative
-from tweenlib.tween.tween import check_space
+from tweenlib.tween.tween import check_space, is_real
 
 if TYPE_CHECKING:
     from tweenlib.tween._prop_ends import Prop
@@ -33,11 +33,6 @@ __all__ = [
 
 #: The ways a PropTween takes its values.
 MODES = ("to", "from", "from_to")
-
-
-def is_real(v: Any) -> bool:
-    """Whether ``v`` is an int or a float (a bool is not)."""
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def check_options(

@@ -3,14 +3,19 @@ take (internal: :class:`~tweenlib.tween.PropTween` inherits :class:`FastPaths`).
 
 A running one-play root tween at normal speed needs none of the loop bookkeeping of the
 general path. Updated on its own, or by a :class:`~tweenlib.tween.Tweener` off its rows,
-such a frame takes ``_sync``'s short path (the general path's arithmetic, any properties,
+such a frame takes ``sync``'s short path (the general path's arithmetic, any properties,
 ``on_update`` allowed). Driven by a Tweener, such a tween without ``on_update`` hands its
-properties to the Tweener as rows (``_fast_rows``): float rows (:mod:`tweenlib.tween._lean`)
+properties to the Tweener as rows (``lean_rows``): float rows (:mod:`tweenlib.tween._lean`)
 for plain float attributes, typed rows (:mod:`tweenlib.tween._typed_rows`) for any
-properties whose prepared ends have columns. While it is on those rows (``_fast``) its local
-time is the clock's (``_now_time``); it leaves them (``_leave_fast``) before any control or
-change, so both paths give the same values. The end of the play, a gone target, and
-everything else go the general way.
+properties whose prepared ends have columns. While it is on those rows (``on_rows``) its
+local time is the clock's (``_now_time``); it leaves them (``_leave_fast``) before any
+control or change, and tells its Tweener (``left_fast``), so both paths give the same
+values. The end of the play, a gone target, and everything else go the general way.
+
+``lean_ok``, ``lean_rows`` and ``on_rows`` are the tween's side of the engine protocol with
+its Tweener (:mod:`tweenlib.tween.engine`): the Tweener reads ``lean_ok`` each frame
+before asking for rows, and marks the tweens it drives from rows in ``on_rows``; games
+neither read nor set them.
 """
 
 from __future__ import annotations
@@ -38,14 +43,18 @@ def converting_writer(prop: Prop) -> Callable[[Any], Any] | None:
 class FastPaths(PropEnds):
     """The short paths of a running one-play tween (see the module docstring)."""
 
-    __slots__ = ("_ease", "_fast", "_lean_ok")
+    __slots__ = ("_ease", "lean_ok", "on_rows")
 
     if TYPE_CHECKING:  # (set in PropTween.__init__)
         _ease: Callable[[float], float]
-        _fast: bool
-        _lean_ok: bool
+        #: True while a Tweener drives this tween from its lean rows (engine protocol: set
+        #: by the Tweener, cleared by the tween when it leaves them).
+        on_rows: bool
+        #: What never changes of the lean-path conditions, checked once (engine protocol:
+        #: read by the Tweener before it calls :meth:`lean_rows`).
+        lean_ok: bool
 
-    def _sync(self, sink: Sink) -> float:
+    def sync(self, sink: Sink) -> float:
         """A short path for a running one-play tween at normal speed (any properties,
         ``on_update`` allowed): the general path's arithmetic without its loop bookkeeping;
         everything else (the start, the end, controls) goes the general way."""
@@ -68,14 +77,15 @@ class FastPaths(PropEnds):
                 self._write(obj, self._ease(u / c))
                 self._time = t
                 if self._on_update is not None and sink is not None:
-                    key = self._t0 - self._base + t  # the driver's time, as _sync keys it
-                    sink.append((key, len(sink), self, self._gen, self._on_update))
+                    key = self._t0 - self._base + t  # the driver's time, as sync keys it
+                    sink.append((key, len(sink), self, self.generation, self._on_update))
                 return 0.0
-        return super()._sync(sink)
+        return super().sync(sink)
 
-    def _fast_rows(self) -> tuple[bool, list[Any]] | None:
+    def lean_rows(self) -> tuple[bool, list[Any]] | None:
         """The Tweener's per-frame rows (one per property) if this tween can take a lean
-        path, as ``(typed, rows)``; else None.
+        path, as ``(typed, rows)``; else None (engine protocol: what the Tweener asks after
+        a frame of the tweens it runs the general way).
 
         A running, non-repeating tween at normal speed without ``on_update`` qualifies.
         Plain float attributes (``x``, not ``rect.x``) take the float rows: while
@@ -87,7 +97,7 @@ class FastPaths(PropEnds):
         the tween.
         """
         if (
-            not self._lean_ok
+            not self.lean_ok
             or self._parent is not None
             or not self._started
             or self._completed
@@ -116,17 +126,17 @@ class FastPaths(PropEnds):
         return True, typed
 
     def _now_time(self) -> float:
-        if not self._fast:
+        if not self.on_rows:
             return self._time
         raw = self._base + (self._clock.now - self._t0)
         return min(max(raw, 0.0), self._total)
 
     def _leave_fast(self) -> None:
-        if self._fast:
+        if self.on_rows:
             self._time = self._now_time()
-            self._fast = False
+            self.on_rows = False
             if self._driver is not None:
-                self._driver._left_fast(self)
+                self._driver.left_fast(self)
 
     def _rebase(self) -> None:
         self._leave_fast()

@@ -204,7 +204,7 @@ class Group(Generic[RowT]):
     def drop_left(self) -> None:
         """Mask out rows whose tween left the lean path for another reason (a control)."""
         for i, tw in enumerate(self.tweens):
-            if self.live[i] and not tw._fast:
+            if self.live[i] and not tw.on_rows:
                 self.take_out(i, None)
 
 
@@ -258,14 +258,14 @@ class RowSet(Generic[RowT]):
         self._changed = True
 
     def left(self) -> None:
-        """A row's tween left the lean path (its ``_fast`` is now False)."""
+        """A row's tween left the lean path (its ``on_rows`` is now False)."""
         self._left = self._changed = True
 
     def run(self, now: float, broken: Broken) -> list[Any]:
         """Write every row's value at driver time ``now``; return the tweens that fell
         (and add those whose row raised to ``broken``)."""
         if self._left:
-            self._tail = [r for r in self._tail if self._tween(r)._fast]
+            self._tail = [r for r in self._tail if self._tween(r).on_rows]
             for g in self._groups:
                 g.drop_left()
             self._left = False

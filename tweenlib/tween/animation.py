@@ -72,6 +72,7 @@ from tweenlib._validate import real
 from tweenlib.tween._controls import Controls, Sink
 from tweenlib.tween._loops import LOOP_DUST, check_repeat
 from tweenlib.tween.clock import Clock, Event, fire
+from tweenlib.tween.engine import Driver
 from tweenlib.typing import EaseLike
 
 __all__ = ["LOOP_DUST", "MAX_REPEATS_PER_UPDATE", "Animation", "Sink", "check_repeat"]
@@ -116,7 +117,9 @@ class Animation(Controls):
     """Base of every animation: the shared time model and the controls.
 
     Subclasses provide ``_span`` (render cycle-local time, composites) and ``_settle``
-    (apply the value at a local time, leaves).
+    (apply the value at a local time, leaves). ``attach``, ``sync``, ``render``, ``walk``
+    and ``generation`` are its side of the engine protocols (:mod:`tweenlib.tween.engine`):
+    a Tweener and a parent animation call them, games do not.
 
     >>> from tweenlib.tween import Wait
     >>> w = Wait(2.0)
@@ -139,7 +142,6 @@ class Animation(Controls):
         "_on_reverse_complete",
         "_on_start",
         "_on_update",
-        "_order",
     )
 
     def __init__(
@@ -176,14 +178,13 @@ class Animation(Controls):
         self._set_cycle(cycle)
         self._time = 0.0
         self._started = self._completed = self._finished = self._killed = False
-        self._gen = 0
-        self._order = 0  # set by a Tweener: ties between its animations go by order added
+        self.generation = 0
         self._parent: Animation | None = None
-        self._driver: Any = None
+        self._driver: Driver | None = None
         self._clock = Clock()
         self._t0 = self._base = 0.0
         self._scale = self._rate = 1.0
-        self._k0, self._ks = 0.0, 1.0  # the event keys of the last render (see _render)
+        self._k0, self._ks = 0.0, 1.0  # the event keys of the last render (see render)
         self._paused = self._reversed = False
         self._lag: tuple[float, float, float, float] | None = None  # (see time_scale)
 
@@ -219,7 +220,7 @@ class Animation(Controls):
         self._check_room(dt, step)
         self._clock.advance(step)
         sink: list[Event] = []
-        left = self._sync(sink)
+        left = self.sync(sink)
         if sink:
             fire(sink)
         return left
@@ -240,14 +241,24 @@ class Animation(Controls):
         if self._repeat == -1 and self._cycle == 0.0:  # a Timeline emptied or never filled
             raise ValueError("repeat=-1 needs a cycle longer than 0, got a cycle of 0.0")
 
-    def _sync(self, sink: Sink) -> float:
-        """Render from the current time to the clock's time; return the leftover."""
+    def attach(self, driver: Driver, clock: Clock) -> None:
+        """Be run by ``driver`` on ``clock`` from now on, the local time carrying on from
+        where it is; refuses a repeat-forever animation with nothing to repeat (engine
+        protocol: what ``Tweener.add`` calls; not for games)."""
+        self._check_runnable()
+        self._driver = driver
+        self._clock = clock
+        self._rebase()
+
+    def sync(self, sink: Sink) -> float:
+        """Render from the current time to the clock's time; return the leftover (engine
+        protocol: what ``update`` and a Tweener call every frame; not for games)."""
         if self._finished or self._killed:
             return 0.0
         if self._lag is not None:  # a time_scale change in this update: the time before it
             t0, base, old, ahead = self._lag
             self._lag = None
-            self._render(self._time, ahead, old > 0.0, sink, t0 - base / old, 1.0 / old)
+            self.render(self._time, ahead, old > 0.0, sink, t0 - base / old, 1.0 / old)
             if self.killed:
                 return 0.0
         if self._rate == 0.0:
@@ -259,7 +270,7 @@ class Animation(Controls):
         fwd = rate > 0.0
         ks = 1.0 / rate  # event keys on the driver's clock: key = t0 + (t − base) / rate
         k0 = self._t0 - self._base * ks
-        self._render(self._time, b, fwd, sink, k0, ks)
+        self.render(self._time, b, fwd, sink, k0, ks)
         if self.killed:  # (the property: mypy keeps _killed narrowed across the render)
             return 0.0  # its target went away during the render: it ended, not finished
         if fwd and b >= total:
@@ -268,7 +279,7 @@ class Animation(Controls):
         if not fwd and b <= 0.0:
             self._finished = True
             if sink is not None and self._on_reverse_complete is not None:
-                sink.append((k0, len(sink), self, self._gen, self._on_reverse_complete))
+                sink.append((k0, len(sink), self, self.generation, self._on_reverse_complete))
             return raw / rate
         return 0.0
 
@@ -277,9 +288,11 @@ class Animation(Controls):
         return self._time
 
     # ------------------------------------------------------------------ rendering
-    def _render(self, a: float, b: float, fwd: bool, sink: Sink, k0: float, ks: float) -> None:
+    def render(self, a: float, b: float, fwd: bool, sink: Sink, k0: float, ks: float) -> None:
         """Move local time from ``a`` to ``b`` (both in [0, total]), applying values and
-        recording the callbacks crossed; ``fwd`` tells the direction when ``a == b``."""
+        recording the callbacks crossed in ``sink`` keyed ``k0 + ks × t``; ``fwd`` tells
+        the direction when ``a == b`` (engine protocol: what a parent calls on its children
+        and ``sync`` on its own animation; not for games)."""
         if self._killed:
             return
         self._k0, self._ks = k0, ks  # (the keys of this render, for a kill during it)
@@ -291,7 +304,7 @@ class Animation(Controls):
 
     def _emit(self, fn: Callback, t: float, sink: Sink, k0: float, ks: float) -> None:
         if fn is not None and sink is not None:
-            sink.append((k0 + ks * t, len(sink), self, self._gen, fn))
+            sink.append((k0 + ks * t, len(sink), self, self.generation, fn))
 
     def _forward(self, a: float, b: float, sink: Sink, k0: float, ks: float) -> None:
         d = self._delay
@@ -319,7 +332,7 @@ class Animation(Controls):
             if self._killed:
                 return
             if self._on_update is not None and sink is not None:
-                sink.append((k0 + ks * b, len(sink), self, self._gen, self._on_update))
+                sink.append((k0 + ks * b, len(sink), self, self.generation, self._on_update))
         elif starting:
             self._settle(b, sink)  # started right at its time: show the start value now
         if completing:
@@ -415,11 +428,17 @@ class Animation(Controls):
     def _children(self) -> Iterator[Animation]:
         return iter(())
 
-    def _walk(self) -> Iterator[Animation]:
-        """This animation and every animation nested in it."""
+    def walk(self) -> Iterator[Animation]:
+        """This animation and every animation nested in it, depth first (what a Tweener
+        indexes by target).
+
+        >>> from tweenlib.tween import Tween, Wait
+        >>> [type(a).__name__ for a in (Tween(0.0, 1.0, 1.0) + Wait(1.0)).walk()]
+        ['Sequence', 'Tween', 'Wait']
+        """
         yield self
         for child in self._children():
-            yield from child._walk()
+            yield from child.walk()
 
     # ------------------------------------------------------------------ controls
     def __add__(self, other: Animation) -> Animation:

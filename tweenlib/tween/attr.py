@@ -45,14 +45,11 @@ from tweenlib._validate import non_negative
 from tweenlib.tween._deps import resolve_ease
 from tweenlib.tween._prop_checks import (
     MODES,
-    check_kind,
     check_options,
     check_props_dict,
-    is_real,
     staged_resets,
 )
-from tweenlib.tween._prop_ends import Prop
-from tweenlib.tween._prop_fast import FastPaths, converting_writer
+from tweenlib.tween._prop_fast import FastPaths
 from tweenlib.tween.animation import Sink
 from tweenlib.tween.props import get_path, make_ref, watches_alive, writer_for
 from tweenlib.tween.tween import incremental_value
@@ -63,14 +60,11 @@ if TYPE_CHECKING:
 
     from tweenlib.tween.options import AnimationOptions
 
-__all__ = ["MODES", "PropTween"]
+__all__ = ["MODES", "OverwriteHook", "PropTween"]
 
-# The records and their ends are in ``_prop_ends``, the checks in ``_prop_checks``, the short
-# per-frame paths in ``_prop_fast``; the names this module defined before they moved there:
-_Prop = Prop
-_check_kind = check_kind
-_converting_writer = converting_writer
-_real = is_real
+#: What a Tweener calls when one of its attribute tweens starts: ``hook(tween, sink, key)``
+#: (its overwrite policy; see :attr:`PropTween.overwrite_hook`).
+OverwriteHook = Callable[["PropTween", Sink, float], None]
 
 
 class PropTween(FastPaths):
@@ -119,10 +113,10 @@ class PropTween(FastPaths):
         self._ref = make_ref(target)
         self._alive = watches_alive(target)
         self._type_name = type(target).__name__
-        self._hook: Callable[[PropTween, Sink, float], None] | None = None
-        self._fast = False
-        # What never changes of the lean-path conditions (see _fast_rows), checked once.
-        self._lean_ok = (
+        self._hook: OverwriteHook | None = None
+        self.on_rows = False
+        # What never changes of the lean-path conditions (see lean_rows), checked once.
+        self.lean_ok = (
             self._repeat == 0 and self._on_update is None and self._cycle > 0.0 and not dynamic
         )
         if mode != "to" if immediate_render is None else immediate_render:
@@ -226,7 +220,7 @@ class PropTween(FastPaths):
         >>> ship.x, tw.done
         (25.0, False)
         """
-        self._root_only("reset_to()")
+        self.check_root("reset_to()")
         if self._killed:
             raise RuntimeError(f"reset_to() on a killed {type(self).__name__}")
         if self._mode != "to":
@@ -264,9 +258,25 @@ class PropTween(FastPaths):
             raise
         self.restart(include_delay=True)
 
-    def _drop_props(self, paths: set[str], sink: Sink = None, key: float = 0.0) -> None:
-        """Stop driving ``paths`` (overwrite, or Tweener.kill with props); none left: kill
-        (its kill callbacks to ``sink`` at ``key`` during an update, else at once)."""
+    # ------------------------------------------------------------------ engine protocol
+    # (what the Tweener running this tween calls; not for games)
+    @property
+    def overwrite_hook(self) -> OverwriteHook | None:
+        """What the Tweener running this tween calls when it starts, ``hook(tween, sink,
+        key)``: its overwrite policy (engine protocol: set by the Tweener; None until one
+        runs it)."""
+        return self._hook
+
+    @overwrite_hook.setter
+    def overwrite_hook(self, hook: OverwriteHook | None) -> None:
+        if hook is not None and not callable(hook):
+            raise TypeError(f"overwrite_hook must be callable or None, got {hook!r}")
+        self._hook = hook
+
+    def drop_props(self, paths: set[str], sink: Sink = None, key: float = 0.0) -> None:
+        """Stop driving ``paths``; none left: kill (its kill callbacks to ``sink`` at ``key``
+        during an update, else at once). Engine protocol: what ``Tweener.kill(target,
+        props)`` and the overwrite call."""
         keep = [p for p in self._props if p.path not in paths]
         if len(keep) == len(self._props):
             return
@@ -274,6 +284,14 @@ class PropTween(FastPaths):
         self._props = keep
         if not keep:
             self._kill_in(sink, key)
+
+    def yield_props(self, paths: set[str], sink: Sink, key: float) -> None:
+        """``overwrite="auto"``: a newer tween of the target starts driving ``paths`` (its
+        start at ``key``); if this one is running (started, not completed, not killed) it
+        stops driving them, as :meth:`drop_props` (engine protocol: what the Tweener's
+        overwrite calls)."""
+        if not self._killed and self._started and not self._completed:
+            self.drop_props(paths, sink, key)
 
     def __repr__(self) -> str:
         return (

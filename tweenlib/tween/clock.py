@@ -25,8 +25,9 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any, TypeAlias
 
-#: One pending callback: (driver time, emission index, animation (anything with a ``_gen``
-#: generation counter), its generation when recorded, fn).
+#: One pending callback: (driver time, emission index, animation (anything with a
+#: ``generation`` counter: :class:`tweenlib.tween.engine.Recorded`), its generation when
+#: recorded, fn).
 Event: TypeAlias = tuple[float, int, Any, int, Callable[[], Any]]
 
 
@@ -73,7 +74,7 @@ def fire(events: list[Event], on_error: Callable[[Any, Exception], None] | None 
         events.sort()  # by (key, seq): seq is unique, so the animations are never compared
     errors: list[Exception] = []
     for _key, _seq, anim, gen, fn in events:
-        if anim._gen == gen:
+        if anim.generation == gen:
             try:
                 fn()
             except Exception as exc:  # (not BaseException: Ctrl-C and exit still stop at once)

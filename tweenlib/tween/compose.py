@@ -61,10 +61,15 @@ def adopt_check(
 
 
 class Composite(Animation):
-    """Base of the animations made of child animations (internal layout and rendering)."""
+    """Base of the animations made of child animations (internal layout and rendering).
+
+    It drives its children through their engine protocol (:class:`~tweenlib.tween.engine.
+    Nested`): ``set_parent`` when adopted, ``render`` per span; their lengths are read
+    (``total_duration``) when the layout is made, and kept beside the offsets.
+    """
 
     _COMPOSITE = True
-    __slots__ = ("_kids", "_offsets")
+    __slots__ = ("_kids", "_offsets", "_totals")
 
     def __init__(
         self,
@@ -75,26 +80,31 @@ class Composite(Animation):
     ) -> None:
         self._kids = kids
         self._offsets = offsets
+        self._totals = [kid.total_duration for kid in kids]
         super().__init__(self._cycle_of(kids, offsets), **options)
         if ease is not None:
             fn = resolve_ease(ease)
             self._fwd_ease = None if fn is get("linear") else fn  # (linear: the plain playhead)
         for kid in kids:
-            kid._parent = self
+            kid.set_parent(self)
 
     @staticmethod
     def _cycle_of(kids: list[Animation], offsets: list[float]) -> float:
         """The loop length, ``max(oᵢ + totalᵢ)``; refuses one that overflows."""
-        cycle = max((o + k._total for o, k in zip(offsets, kids, strict=True)), default=0.0)
-        if cycle == math.inf and all(k._total < math.inf for k in kids):
+        cycle = max(
+            (o + k.total_duration for o, k in zip(offsets, kids, strict=True)), default=0.0
+        )
+        if cycle == math.inf and all(k.total_duration < math.inf for k in kids):
             raise ValueError(
                 f"the steps end past the largest float (offsets up to {max(offsets)!r})"
             )
         return cycle
 
     def _relayout(self) -> None:
-        """Recompute offsets and cycle after a child changed length; tell the parent."""
+        """Recompute offsets and cycle after a child changed length or was added; tell the
+        parent."""
         self._offsets = self._layout(self._kids)
+        self._totals = [kid.total_duration for kid in self._kids]
         self._set_cycle(self._cycle_of(self._kids, self._offsets))
         if self._parent is not None and isinstance(self._parent, Composite):
             self._parent._relayout()
@@ -160,20 +170,20 @@ class Composite(Animation):
     def _render_kids(
         self, s_from: float, s_to: float, fwd: bool, sink: Sink, k0: float, ks: float
     ) -> None:
-        kids, offsets = self._kids, self._offsets
+        kids, offsets, totals = self._kids, self._offsets, self._totals
         order = range(len(kids)) if fwd else range(len(kids) - 1, -1, -1)
         lo, hi = (s_from, s_to) if fwd else (s_to, s_from)
         for i in order:
-            kid, o = kids[i], offsets[i]
-            if kid._killed or o > hi or o + kid._total < lo:
-                continue  # not reached yet, or wholly behind this span
-            total = kid._total
+            o, total = offsets[i], totals[i]
+            if o > hi or o + total < lo:
+                continue  # not reached yet, or wholly behind this span (a killed child
+                # renders nothing: its render returns at once)
             end = o + total  # where the child ends on this clock (rounded as the cycle is)
             # From there on the child is at its end: s − o can round just below its total
             # (0.5 − 0.30000000000000004 < 0.2), which would never let it complete.
             a = total if s_from >= end else min(max(s_from - o, 0.0), total)
             b = total if s_to >= end else min(max(s_to - o, 0.0), total)
-            kid._render(a, b, fwd, sink, k0 + ks * o, ks)
+            kids[i].render(a, b, fwd, sink, k0 + ks * o, ks)
 
     def _enter_loop(self, k: int, fwd: bool, jumped: bool) -> None:
         """Bring the children to the state loop ``k`` is entered in: a plain repeat jumps
@@ -184,13 +194,13 @@ class Composite(Animation):
             return
         at_end = ((k % 2 == 1) == fwd) if self._yoyo else not fwd
         if at_end:
-            for kid in self._kids:
-                if not kid._killed:
-                    kid._render(kid._time, kid._total, True, None, 0.0, 1.0)
+            for kid, total in zip(self._kids, self._totals, strict=True):
+                if not kid.killed:
+                    kid.render(kid.elapsed, total, True, None, 0.0, 1.0)
         else:
             for kid in reversed(self._kids):
-                if not kid._killed:
-                    kid._render(kid._time, 0.0, False, None, 0.0, -1.0)  # before its start
+                if not kid.killed:
+                    kid.render(kid.elapsed, 0.0, False, None, 0.0, -1.0)  # before its start
 
 
 class Sequence(Composite):
@@ -220,12 +230,12 @@ class Sequence(Composite):
     def _layout(self, kids: list[Animation]) -> list[float]:
         offsets, at = [], 0.0
         for i, kid in enumerate(kids):
-            if i and kids[i - 1]._total == math.inf:
+            if i and kids[i - 1].total_duration == math.inf:
                 raise ValueError(
                     f"Sequence step {i - 1} repeats forever, so step {i} would never start"
                 )
             offsets.append(at)
-            at += kid._total
+            at += kid.total_duration
         return offsets
 
 

@@ -20,7 +20,8 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, TypeGuard
 
 from tweenlib._validate import is_finite_value, non_negative
-from tweenlib.tween.clock import Clock, Event
+from tweenlib.tween.clock import Clock
+from tweenlib.tween.engine import Driver, Sink
 from tweenlib.tween.props import (
     check_path,
     check_writable,
@@ -35,7 +36,7 @@ from tweenlib.tween.props import (
 if TYPE_CHECKING:  # (the engine loads tweenlib.motion only when a follow is made)
     from tweenlib.motion import Motion
 
-__all__ = ["FollowMotion"]
+__all__ = ["FollowMotion", "is_attr_goal"]
 
 
 class FollowMotion:
@@ -58,7 +59,6 @@ class FollowMotion:
         "_clock",
         "_driver",
         "_finished",
-        "_gen",
         "_goal",
         "_goal_parts",
         "_goal_ref",
@@ -67,7 +67,6 @@ class FollowMotion:
         "_motion",
         "_name",
         "_on_arrive",
-        "_order",
         "_parts",
         "_path",
         "_paused",
@@ -76,6 +75,7 @@ class FollowMotion:
         "_scale",
         "_tolerance",
         "_writer",
+        "generation",
     )
 
     def __init__(
@@ -94,7 +94,7 @@ class FollowMotion:
         self._goal: Any = goal
         self._goal_ref: Callable[[], Any] | None = None
         self._goal_parts: tuple[str, ...] = ()
-        if _is_attr_goal(goal):
+        if is_attr_goal(goal):
             self._goal_parts, _ = check_path(goal[0], goal[1])
             self._goal_ref = make_ref(goal[0])
         self._read_goal = self._goal_ref is not None or callable(goal)  # else a fixed value
@@ -111,9 +111,8 @@ class FollowMotion:
         self._killed = self._paused = False
         self._finished = False  # a follow has no end of its own (kept for the Tweener)
         self._scale = 1.0
-        self._gen = 0
-        self._order = 0
-        self._driver: Any = None
+        self.generation = 0  # (engine protocol: see tweenlib.tween.engine.Recorded)
+        self._driver: Driver | None = None
 
     @property
     def motion(self) -> Motion[Any]:
@@ -162,7 +161,14 @@ class FollowMotion:
     def kill(self) -> None:
         """Stop for good."""
         self._killed = True
-        self._gen += 1
+        self.generation += 1
+
+    # engine protocol (tweenlib.tween.engine.Runnable): what the Tweener calls; not for games
+    def attach(self, driver: Driver, clock: Clock) -> None:
+        """Be run by ``driver`` on ``clock`` from now on (what ``Tweener.follow`` calls)."""
+        self._driver = driver
+        if clock is not self._clock:
+            self._clock, self._last = clock, clock.now
 
     def _goal_value(self) -> Any:
         if self._goal_ref is not None:
@@ -172,7 +178,10 @@ class FollowMotion:
             return get_path(other, self._goal_parts)
         return self._goal() if callable(self._goal) else self._goal
 
-    def _sync(self, sink: list[Event] | None) -> float:
+    def sync(self, sink: Sink) -> float:
+        """Step toward the goal by the time since the last frame, write the value and
+        record ``on_arrive`` in ``sink`` (engine protocol: what the Tweener calls every
+        frame)."""
         now = self._clock.now
         dt = (now - self._last) * self._scale
         self._last = now
@@ -202,7 +211,7 @@ class FollowMotion:
         if self._on_arrive is not None:  # (arrived() is only worth its cost when asked)
             near = bool(self._motion.arrived(self._tolerance))
             if near and not self._arrived and sink is not None:
-                sink.append((now, len(sink), self, self._gen, self._on_arrive))
+                sink.append((now, len(sink), self, self.generation, self._on_arrive))
             self._arrived = near
         return 0.0
 
@@ -210,8 +219,15 @@ class FollowMotion:
         return f"FollowMotion({type(self._ref()).__name__}, {self._path!r}, {self._motion!r})"
 
 
-def _is_attr_goal(goal: object) -> TypeGuard[tuple[object, str]]:
-    """``(other_object, "attr.path")``: a goal read from another object's attribute."""
+def is_attr_goal(goal: object) -> TypeGuard[tuple[object, str]]:
+    """Whether ``goal`` is ``(other_object, "attr.path")``: a goal read from another
+    object's attribute each frame (what :meth:`Tweener.follow
+    <tweenlib.tween.Tweener.follow>` checks a goal by).
+
+    >>> class Ship: x = 0.0
+    >>> is_attr_goal((Ship(), "x")), is_attr_goal((1.0, "x")), is_attr_goal(5.0)
+    (True, False, False)
+    """
     return (
         isinstance(goal, tuple)
         and len(goal) == 2

@@ -65,11 +65,11 @@ class PlayheadTween(Animation):
     ) -> None:
         if not isinstance(anim, Animation):
             raise TypeError(f"anim must be an Animation, got {anim!r}")
-        anim._root_only("a playhead tween")
-        self._anim = anim
-        self._start = None if start is None else anim._time_arg("start", start)
+        anim.check_root("a playhead tween")
+        self._anim = anim  # (moved through its engine protocol: check_time, scrub, render)
+        self._start = None if start is None else anim.check_time("start", start)
         self._given_start = self._start
-        self._end = anim._time_arg("end", end)
+        self._end = anim.check_time("end", end)
         head_ease: Callable[[float], float] = resolve_ease(ease)
         super().__init__(non_negative("duration", duration), **options)
         self._fwd_ease = head_ease
@@ -94,9 +94,9 @@ class PlayheadTween(Animation):
 
     def _begin(self, sink: Sink) -> None:
         if self._start is None:  # tween_to: from wherever the playhead is when it starts
-            self._start = self._anim._time
+            self._start = self._anim.elapsed
         else:  # tween_from_to: the playhead jumps to its start (nothing fires)
-            self._anim._scrub(self._start, None)
+            self._anim.scrub(self._start, None)
 
     def _head(self, r: float, mirrored: bool) -> float:
         """The playhead at time ``r`` into a loop: exact at the ends."""
@@ -104,13 +104,13 @@ class PlayheadTween(Animation):
         p = 1.0 if c == 0.0 else min(max(r / c, 0.0), 1.0)
         if mirrored:
             p = 1.0 - p
-        a = self._anim._time if self._start is None else self._start
+        a = self._anim.elapsed if self._start is None else self._start
         if p <= 0.0:
             return a
         if p >= 1.0:
             return self._end
         h = a + (self._end - a) * self._eased(p, mirrored)
-        return min(max(h, 0.0), self._anim._total)
+        return min(max(h, 0.0), self._anim.total_duration)
 
     def _has_children(self) -> bool:
         return True  # (loops are walked while the timeline's callbacks fire)
@@ -119,15 +119,15 @@ class PlayheadTween(Animation):
         self, k: int, r_from: float, r_to: float, fwd: bool, sink: Sink, k0: float, ks: float
     ) -> None:
         anim = self._anim
-        if anim._killed:
+        if anim.killed:
             return
         mirrored = self._yoyo and k % 2 == 1
-        h_from, h_to = anim._time, self._head(r_to, mirrored)
+        h_to = self._head(r_to, mirrored)
         if sink is None:
-            anim._scrub(h_to, None)
+            anim.scrub(h_to, None)
             return
         met: list[Event] = []
-        anim._scrub(h_to, met)
+        h_from = anim.scrub(h_to, met)
         if not met:
             return
         sign = 1.0 if h_to >= h_from else -1.0
@@ -151,7 +151,7 @@ class PlayheadTween(Animation):
         if self._yoyo and not jumped:
             return
         at_end = ((k % 2 == 1) == fwd) if self._yoyo else not fwd
-        self._anim._scrub(self._end if at_end else self._head(0.0, False), None)
+        self._anim.scrub(self._end if at_end else self._head(0.0, False), None)
 
     def __repr__(self) -> str:
         return (

@@ -95,18 +95,18 @@ class Timeline(Composite):
         if recent is None:
             recent_end = recent_total = 0.0
         else:
-            recent_total = recent._total
+            recent_total = recent.total_duration
             recent_end = start + recent_total
             if recent_end == float("inf"):  # GSAP: an endless child's first play
-                recent_end = start + recent._delay + recent._cycle
+                recent_end = start + recent.delay + recent.duration
         if end == float("inf") and recent is not None:
-            end = start + recent._delay + recent._cycle  # (GSAP's clip of an endless end)
+            end = start + recent.delay + recent.duration  # (GSAP's clip of an endless end)
         return Layout(end, start, recent_end, recent_total, self._labels)
 
     def add(self, anim: Animation, at: Position | None = None) -> Timeline:
         """Place ``anim`` at position ``at`` (see the module docstring); returns ``self``."""
         (kid,) = adopt_check("Timeline", [anim], self._kids)
-        start = resolve(at, self._layout_now(), kid._total)
+        start = resolve(at, self._layout_now(), kid.total_duration)
         i = bisect.bisect_right(self._offsets, start)
         offsets = [*self._offsets[:i], start, *self._offsets[i:]]
         cycle = self._cycle_of([*self._kids, kid], [*self._offsets, start])
@@ -120,22 +120,10 @@ class Timeline(Composite):
             self._lengths(cycle)  # (refuses a total that overflows, before any change)
         self._kids.insert(i, kid)
         self._offsets = offsets
-        kid._parent = self
+        kid.set_parent(self)
         self._recent, self._recent_start = kid, start
         self._relayout()
-        root: Animation = self
-        while True:  # this timeline and its parents end later now: they have not completed
-            if root._time < root._total:
-                root._completed = False
-            if root._parent is None:
-                break
-            root = root._parent
-        if root._finished and not root._reversed and root._time < root._total:
-            root._rebase()  # it plays on from where it stopped, not from where its clock is
-            root._finished = False
-            root._revive()
-        if root._driver is not None:  # running in a Tweener: it should know the new tweens
-            root._driver._register(kid)
+        self._grew(kid)
         return self
 
     def label(self, name: str, at: Position | None = None) -> Timeline:
@@ -241,11 +229,11 @@ class Timeline(Composite):
         return self.add(Call(fn, backward=backward), at)
 
     # ------------------------------------------------------------------ playback
-    def _time_arg(self, name: str, value: Any) -> float:
+    def check_time(self, name: str, value: Any) -> float:
         """A number is a local time (as ``elapsed``: the delay included); a string is a
         position (a label, ``"intro+=0.5"``...) in the first loop, after the delay."""
         if not isinstance(value, str):
-            return super()._time_arg(name, value)
+            return super().check_time(name, value)
         t = self._delay + self._local_of(resolve(value, self._layout_now(), None))
         if t > self._total:
             raise ValueError(
@@ -284,8 +272,8 @@ class Timeline(Composite):
         >>> tweener.update(0.5); a.value, tl.paused, head.done
         (5.0, True, True)
         """
-        self._root_only("tween_to()")
-        end = self._time_arg("position", position)
+        self.check_root("tween_to()")
+        end = self.check_time("position", position)
         length = self._head_duration(duration, abs(end - self._now_time()))
         return self._head_tween(None, end, length, ease, dict(options))
 
@@ -299,9 +287,9 @@ class Timeline(Composite):
     ) -> PlayheadTween:
         """As :meth:`tween_to`, with the playhead jumping to ``from_position`` when the
         tween starts (GSAP's ``tweenFromTo``)."""
-        self._root_only("tween_from_to()")
-        start = self._time_arg("from_position", from_position)
-        end = self._time_arg("to_position", to_position)
+        self.check_root("tween_from_to()")
+        start = self.check_time("from_position", from_position)
+        end = self.check_time("to_position", to_position)
         length = self._head_duration(duration, abs(end - start))
         return self._head_tween(start, end, length, ease, dict(options))
 

@@ -31,7 +31,14 @@ if TYPE_CHECKING:  # typeshed knows typing_extensions; at run time it need not b
 
     from tweenlib.tween.options import ValueOptions
 
-__all__ = ["Tween", "check_incremental", "check_space", "incremental_value", "prepare_ends"]
+__all__ = [
+    "Tween",
+    "check_incremental",
+    "check_space",
+    "incremental_value",
+    "is_real",
+    "prepare_ends",
+]
 
 #: The type of a tween's value: what ``start`` and ``end`` are (``float`` for numbers).
 V = TypeVar("V")
@@ -94,7 +101,13 @@ def batch_interpolator(
     return interpolator_for(start)
 
 
-def _real(v: Any) -> bool:
+def is_real(v: Any) -> bool:
+    """Whether ``v`` is an int or a float (a bool is not): a number tween blends such ends
+    as floats, and an attribute tween keeps their float columns.
+
+    >>> is_real(2), is_real(2.5), is_real(True), is_real("2")
+    (True, True, False, False)
+    """
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
@@ -164,7 +177,7 @@ class Tween(Animation, Generic[V]):
         # Plain numbers with the default blend: (1 − e)·a + e·b inline, checked once here.
         self._floats = (
             (float(start), float(end))
-            if interpolator is None and space is None and _real(start) and _real(end)
+            if interpolator is None and space is None and is_real(start) and is_real(end)
             else None
         )
         # The short path of update(): one play of numbers, nothing to call per frame.
@@ -284,7 +297,7 @@ class Tween(Animation, Generic[V]):
                 self._time = t
                 return 0.0
             sink: list[Event] = []  # the end: the general path renders it (clock advanced)
-            left = self._sync(sink)
+            left = self.sync(sink)
             if sink:
                 fire(sink)
             return left

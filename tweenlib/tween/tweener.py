@@ -60,7 +60,8 @@ from tweenlib.tween._typed_rows import TYPED_BATCH_MIN, TypedRows
 from tweenlib.tween.animation import Animation, check_callback
 from tweenlib.tween.attr import PropTween
 from tweenlib.tween.clock import Clock
-from tweenlib.tween.following import FollowMotion, _is_attr_goal
+from tweenlib.tween.engine import Runnable
+from tweenlib.tween.following import FollowMotion, is_attr_goal
 from tweenlib.tween.hooks import make_path_follower
 from tweenlib.tween.options import OVERWRITE
 from tweenlib.tween.props import check_path, check_writable
@@ -114,7 +115,8 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
         floats, typed = (BATCH_MIN, TYPED_BATCH_MIN) if given == "auto" else (given, given)
         self._rows = LeanRows(float(floats))  # float rows (see _lean)
         self._typed = TypedRows(float(typed))  # rows of other types (see _typed_rows)
-        self._listed: dict[int, Any] = {}
+        self._listed: dict[int, Runnable] = {}
+        self._orders: dict[int, int] = {}  # id -> when listed (ties in time go by it)
         self._listed_peak = 0  # (see _tidy: the table is copied down after mass removal)
         self._pending: list[Any] = []  # added during an update: listed after it
         self._updating = False
@@ -129,7 +131,7 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
     # ------------------------------------------------------------------ state
     def __len__(self) -> int:
         """Number of animations and follows still running (killed ones never count)."""
-        animations = sum(1 for anim in self._listed.values() if not anim._killed)
+        animations = sum(1 for anim in self._listed.values() if not anim.killed)
         return animations + sum(
             len(batch) if isinstance(batch, Tweener) else 1
             for batch in self._batches
@@ -243,12 +245,9 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
             raise ValueError(f"{anim!r} is nested in {type(anim.parent).__name__}; add that")
         if anim.driver is not None and anim.driver is not self:
             raise ValueError(f"{anim!r} already belongs to another Tweener")
-        if anim._killed:
+        if anim.killed:
             raise ValueError(f"{anim!r} has been killed")
-        anim._check_runnable()
-        anim._driver = self
-        anim._clock = self._clock
-        anim._rebase()  # its local time carries on from where it is, on this clock
+        anim.attach(self, self._clock)  # its local time carries on, on this clock
         self._list(anim)
         self._tags.set(anim, label)
         return anim
@@ -260,47 +259,53 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
         self._batches.append(batch)
         return batch
 
-    def _list(self, anim: Any) -> None:
+    def _list(self, anim: Runnable) -> None:
         if id(anim) in self._listed:
             return
         self._listed[id(anim)] = anim
         self._listed_peak = max(self._listed_peak, len(self._listed))
         self._added += 1
-        anim._order = self._added  # ties between animations at one instant: order added
-        self._register(anim)
+        self._orders[id(anim)] = self._added  # ties at one instant: the order added
+        self.register(anim)
         if self._updating:
             self._pending.append(anim)
         else:
             self._slow.append(anim)
 
-    def _register(self, anim: Any) -> None:
+    # ------------------------------------------------------------------ engine protocol
+    # (tweenlib.tween.engine.Driver: what the animations run here call; not for games)
+    def register(self, anim: object) -> None:
         """Index the attribute tweens and follows in ``anim`` by target (for tweens_of,
-        kill and overwrite); also called by a Timeline given a child while it runs here."""
-        nodes: Iterator[Any] = anim._walk() if isinstance(anim, Animation) else iter((anim,))
+        kill and overwrite): what adding calls, and a Timeline running here given a child
+        (engine protocol)."""
+        nodes: Iterator[Any] = anim.walk() if isinstance(anim, Animation) else iter((anim,))
         for node in nodes:
             target = getattr(node, "target", None)
             if target is not None:
                 self._targets.add(node, target)
-                if isinstance(node, PropTween) and node._hook is None:
-                    node._hook = self._auto_overwrite
+                if isinstance(node, PropTween) and node.overwrite_hook is None:
+                    node.overwrite_hook = self._auto_overwrite
 
-    def _left_fast(self, tw: PropTween) -> None:
-        """A tween left the lean path (a control or a change): back to the general path."""
+    def left_fast(self, tween: Runnable) -> None:
+        """``tween`` left the lean path (a control or a change): back to the general path
+        (engine protocol)."""
         self._rows.left()
         self._typed.left()
-        (self._pending if self._updating else self._slow).append(tw)
+        (self._pending if self._updating else self._slow).append(tween)
         self._unsorted = True
 
-    def _relist(self, anim: Animation) -> None:
-        """Called by a control that lets a finished animation of this Tweener play again."""
-        if id(anim) not in self._listed and not anim._killed:
+    def relist(self, anim: Runnable) -> None:
+        """A control let a finished animation of this Tweener play again: list it again
+        (engine protocol)."""
+        if id(anim) not in self._listed and not anim.killed:
             self._list(anim)
 
-    def _forget(self, anim: Any) -> None:
+    def _forget(self, anim: Runnable) -> None:
         self._listed.pop(id(anim), None)
-        if anim._killed:
+        self._orders.pop(id(anim), None)
+        if anim.killed:
             self._tags.discard(anim)  # (a finished one keeps its tag: it may play again)
-        nodes: Iterator[Any] = anim._walk() if isinstance(anim, Animation) else iter((anim,))
+        nodes: Iterator[Any] = anim.walk() if isinstance(anim, Animation) else iter((anim,))
         for node in nodes:
             self._targets.remove(node)
 
@@ -338,14 +343,14 @@ class Tweener(TweenFinding, TweenMaking, FrameUpdate, DrivenGroup):
         tol = non_negative("tolerance", tolerance)
         check_callback("on_arrive", on_arrive)
         motion = make_motion(method, current, **params)
-        if _is_attr_goal(goal):
+        if is_attr_goal(goal):
             check_path(goal[0], goal[1])
         elif not callable(goal):
             make_motion(method, current, **params).step(0.0, goal)  # a trial: checks the goal
         fm = FollowMotion(
             target, path, goal, motion, self._clock, on_arrive=on_arrive, tolerance=tol
         )
-        fm._driver = self
+        fm.attach(self, self._clock)
         self._list(fm)
         self._tags.set(fm, label)
         return fm
