@@ -169,3 +169,35 @@ def test_the_private_reach_check_sees_what_it_refuses() -> None:
         "8: reads vals._is_number",
         "9: reads _frame._Frame",
     ]
+
+
+def _members(protocol: type) -> set[str]:
+    """The names a protocol class declares (its methods, properties and attributes)."""
+    names: set[str] = set()
+    for klass in protocol.__mro__:
+        if klass.__module__ != "tweenlib.tween.engine":
+            continue
+        names |= set(vars(klass).get("__annotations__", {}))
+        names |= {n for n, v in vars(klass).items() if callable(v) or isinstance(v, property)}
+    return {n for n in names if not n.startswith("__")}
+
+
+def test_the_engine_protocols_are_public_and_kept() -> None:
+    """Every member of the engine protocols is a public name, and the classes on each side
+    have it (mypy checks the signatures where the Tweener and the animations meet)."""
+    from tweenlib.follow import PathFollower
+    from tweenlib.tween import Animation, FollowMotion, PropTween, Timeline, Tweener, engine
+
+    sides = {
+        engine.Driver: [Tweener],
+        engine.Runnable: [Animation, PropTween, Timeline, PathFollower, FollowMotion],
+        engine.Recorded: [Animation, FollowMotion],
+        engine.Nested: [Animation, PropTween, Timeline, PathFollower],
+    }
+    for protocol, classes in sides.items():
+        names = _members(protocol)
+        assert names and all(not n.startswith("_") for n in names), (protocol, names)
+        for cls in classes:
+            slots = {s for k in cls.__mro__ for s in getattr(k, "__slots__", ())}
+            missing = [n for n in names if not hasattr(cls, n) and n not in slots]
+            assert not missing, (protocol.__name__, cls.__name__, missing)
