@@ -321,9 +321,9 @@ class Made:
 
     def __init__(self, name: str, fast: Scalar, batch: Batch) -> None:
         self._name, self._fast = name, fast
-        #: The array formula on a float64 array already in [0, 1], unchecked
-        #: (:class:`ArrayFormula`: what :func:`kernel` compiles).
         self.array_formula = batch
+        """The array formula on a float64 array already in [0, 1], unchecked
+        (:class:`ArrayFormula`: what :func:`kernel` compiles)."""
 
     @overload
     def __call__(self, t: float, /) -> float: ...

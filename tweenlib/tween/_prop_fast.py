@@ -47,11 +47,7 @@ class FastPaths(PropEnds):
 
     if TYPE_CHECKING:  # (set in PropTween.__init__)
         _ease: Callable[[float], float]
-        #: True while a Tweener drives this tween from its lean rows (engine protocol: set
-        #: by the Tweener, cleared by the tween when it leaves them).
-        on_rows: bool
-        #: What never changes of the lean-path conditions, checked once (engine protocol:
-        #: read by the Tweener before it calls :meth:`lean_rows`).
+        on_rows: bool  # (engine protocol: see PropTween.__init__)
         lean_ok: bool
 
     def sync(self, sink: Sink) -> float:

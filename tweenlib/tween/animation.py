@@ -179,6 +179,8 @@ class Animation(Controls):
         self._time = 0.0
         self._started = self._completed = self._finished = self._killed = False
         self.generation = 0
+        """Bumped by kill, seek and restart: callbacks recorded before are dropped (engine
+        protocol, :class:`~tweenlib.tween.engine.Recorded`: read by the event list)."""
         self._parent: Animation | None = None
         self._driver: Driver | None = None
         self._clock = Clock()

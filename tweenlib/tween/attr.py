@@ -115,10 +115,13 @@ class PropTween(FastPaths):
         self._type_name = type(target).__name__
         self._hook: OverwriteHook | None = None
         self.on_rows = False
-        # What never changes of the lean-path conditions (see lean_rows), checked once.
+        """True while a Tweener drives this tween from its lean rows (engine protocol: set
+        by the Tweener, cleared by the tween when it leaves them)."""
         self.lean_ok = (
             self._repeat == 0 and self._on_update is None and self._cycle > 0.0 and not dynamic
         )
+        """What never changes of the lean-path conditions, checked once (engine protocol:
+        the Tweener reads it each frame before it asks for :meth:`lean_rows`)."""
         if mode != "to" if immediate_render is None else immediate_render:
             self._render_start(target)
 

@@ -62,8 +62,8 @@ class Recorded(Protocol):
     """What an event names: the event list fires an event only while the generation it was
     recorded with is still the animation's (engine protocol)."""
 
-    #: Bumped by kill, seek and restart: the callbacks recorded before are dropped.
     generation: int
+    """Bumped by kill, seek and restart: the callbacks recorded before are dropped."""
 
 
 class Runnable(Recorded, Protocol):

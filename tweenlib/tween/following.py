@@ -111,7 +111,9 @@ class FollowMotion:
         self._killed = self._paused = False
         self._finished = False  # a follow has no end of its own (kept for the Tweener)
         self._scale = 1.0
-        self.generation = 0  # (engine protocol: see tweenlib.tween.engine.Recorded)
+        self.generation = 0
+        """Bumped by kill: callbacks recorded before are dropped (engine protocol,
+        :class:`~tweenlib.tween.engine.Recorded`: read by the event list)."""
         self._driver: Driver | None = None
 
     @property
