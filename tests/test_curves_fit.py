@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import make_lsq_spline, make_smoothing_spline
 
@@ -150,7 +150,12 @@ def test_a_stroke_doubling_back_and_pausing() -> None:
     ).filter(lambda p: len(set(p)) >= 2),
     st.floats(1e-3, 10.0),
 )
+@example([(0.0, 0.0), (-2.0, 0.0), (0.0, 0.0), (0.0, -2.22e-16), (5.0, 1.0)], 1.0)
+@example([(0.0, 0.0), (0.0, 2.245436360732899e-159)], 1.0)  # 1/|chord|² overflowed
 def test_any_stroke_is_within_max_error(points: list[tuple[float, float]], tol: float) -> None:
+    """Every point within ``max_error`` of the spline, also where the points double back
+    along a tangent (there the least squares gave tangent lengths of 2e17 for points 5
+    apart, and the spline's power basis lost the end of the stroke)."""
     s = fit_bezier(points, tol)
     _, dist = s.closest(np.array(points))
     assert dist.max() <= tol * (1 + 1e-9)

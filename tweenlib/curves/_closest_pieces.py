@@ -130,6 +130,10 @@ def point_list(points: FloatArray) -> list[Any]:
     return [tuple(p) for p in points.tolist()]
 
 
+#: The least |chord|² whose reciprocal is finite.
+_INV_SAFE = 1.0 / float(np.finfo(np.float64).max)
+
+
 def _capsules(
     ctrl: FloatArray, radius: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
@@ -140,7 +144,9 @@ def _capsules(
     start = ctrl[:, 0]
     chord = ctrl[:, -1] - start
     length2 = (chord * chord).sum(axis=1)
-    inv = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > 0.0)
+    # (0 where 1/|chord|² would overflow: then t = 0, fat is the reach from the start, and
+    # the bound a ball's, still a bound)
+    inv = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > _INV_SAFE)
     w = ctrl - start[:, None]
     t = np.clip((w * chord[:, None]).sum(axis=2) * inv[:, None], 0.0, 1.0)
     off = w - t[:, :, None] * chord[:, None]

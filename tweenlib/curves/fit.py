@@ -68,6 +68,10 @@ __all__ = ["NEWTON_ROUNDS", "fit_bezier", "fit_bspline"]
 
 #: Reparameterisation rounds of Schneider's algorithm before a piece is split.
 NEWTON_ROUNDS = 4
+#: Tangent lengths past this many times the points' polyline length are not trusted: the
+#: chord/3 heuristic instead (the piece's excursion is about 0.44 of its tangent lengths,
+#: so a good fit never needs more).
+MAX_TANGENT = 4.0
 
 
 # --- parameters and knots -------------------------------------------------------------
@@ -226,7 +230,10 @@ def _tangent_lengths(d: FloatArray, u: FloatArray, t1: FloatArray, t2: FloatArra
     """The cubic from ``d[0]`` along ``t1`` to ``d[-1]`` along ``t2`` nearest ``d`` at ``u``.
 
     Least squares for the lengths ``α1, α2`` (Schneider's 2 × 2 normal equations); where
-    they are not positive, or the system is singular, the chord/3 heuristic.
+    they are not positive, or the system is singular, the chord/3 heuristic. So too where
+    one passes ``MAX_TANGENT`` times the points' polyline length: a near-singular system
+    (points doubling back along a tangent) can give lengths of 1e17 for points 5 apart,
+    whose control points the spline's power basis cannot hold to the tolerance.
     """
     s = 1.0 - u[:, None]
     t = u[:, None]
@@ -236,11 +243,13 @@ def _tangent_lengths(d: FloatArray, u: FloatArray, t1: FloatArray, t2: FloatArra
     c11, c12, c22 = float((a1 * a1).sum()), float((a1 * a2).sum()), float((a2 * a2).sum())
     x1, x2 = float((a1 * rest).sum()), float((a2 * rest).sum())
     det = c11 * c22 - c12 * c12
-    chord = _length(d[-1] - d[0]) or float(sum(map(_length, d[1:] - d[:-1])))  # a loop: 0
+    path = float(sum(map(_length, d[1:] - d[:-1])))
+    chord = _length(d[-1] - d[0]) or path  # (a loop: the chord is 0)
     alpha1 = alpha2 = -1.0
     if abs(det) > 1e-12 * max(c11 * c22, 1e-300):
         alpha1, alpha2 = (x1 * c22 - c12 * x2) / det, (c11 * x2 - c12 * x1) / det
-    if not (alpha1 > 1e-6 * chord and alpha2 > 1e-6 * chord):
+    low, high = 1e-6 * chord, MAX_TANGENT * path
+    if not (low < alpha1 < high and low < alpha2 < high):
         alpha1 = alpha2 = chord / 3.0
     return np.array([d[0], d[0] + alpha1 * t1, d[-1] + alpha2 * t2, d[-1]])
 
