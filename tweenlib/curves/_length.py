@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import cmath
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
@@ -221,28 +221,10 @@ def curve_length(poly: PiecewisePoly) -> float:
         return math.fsum(math.hypot(*v) for v in poly.flats[1])
     if poly.dim > 2:
         return _halving_length(poly)
-    length = _plane_length(poly.deg, poly.dim, poly.flats[1])
-    if TINY < length < HUGE:
-        return length
-    # Far from 1 the rule's products under- or overflow (a curve 1e-320 long measured 0):
-    # again on the velocity scaled by a power of two, exactly, and the length scaled back.
-    big = max((abs(x) for flat in poly.flats[1] for x in flat), default=0.0)
-    if big == 0.0 or not math.isfinite(big):
-        return length
-    shift = -math.frexp(big)[1]
-    scaled = [tuple(math.ldexp(x, shift) for x in flat) for flat in poly.flats[1]]
-    return math.ldexp(_plane_length(poly.deg, poly.dim, scaled), -shift)
-
-
-#: Lengths outside (TINY, HUGE) are measured again on a velocity scaled by a power of two.
-TINY, HUGE = 2.0**-900, 2.0**900
-
-
-def _plane_length(k1: int, dim: int, flats: Sequence[tuple[float, ...]]) -> float:
-    """The 1-D and 2-D rule of :func:`curve_length` on the velocity's flat coefficients
-    ``flats`` (``k1`` a coordinate, as ``PiecewisePoly.flats[1]``)."""
+    k1 = poly.deg  # coefficients of the velocity
     make_rows = taylor_rows_fn(k1)
-    velocity = _complex_fn(k1, dim)  # w = x' + i y' of a segment
+    velocity = _complex_fn(k1, poly.dim)  # w = x' + i y' of a segment
+    flats = poly.flats[1]
     if len(flats) == 1:  # one curve: its roots decide at once
         w = velocity(flats[0])
         rows = make_rows(w, singularity_mesh(_roots(w)))
@@ -257,7 +239,26 @@ def _plane_length(k1: int, dim: int, flats: Sequence[tuple[float, ...]]) -> floa
     # every interval's rule in one product (the weights inside, module docstring)
     speeds = np.abs(np.array(rows).dot(_weighted_powers(k1)))
     n = len(rows)
-    return float(np.vdot(speeds, _ONES_ROWS[n]) if n < len(_ONES_ROWS) else speeds.sum())
+    length = float(np.vdot(speeds, _ONES_ROWS[n]) if n < len(_ONES_ROWS) else speeds.sum())
+    return length if TINY < length < HUGE else _rescaled(poly, length)
+
+
+#: Lengths outside (TINY, HUGE) are measured again on the curve scaled by a power of two.
+TINY, HUGE = 2.0**-900, 2.0**900
+
+
+def _rescaled(poly: PiecewisePoly, length: float) -> float:
+    """:func:`curve_length` of ``poly`` scaled by a power of two (exactly) into the middle
+    of the range, scaled back: far from 1 the rule's products under- or overflow (a cubic
+    5e-324 long measured 0). ``length``, as measured, for a point or a non-finite curve."""
+    big = float(np.abs(poly.coefs[1]).max())
+    if big == 0.0 or not math.isfinite(big):
+        return length
+    shift = -math.frexp(big)[1]
+    if shift == 0:  # (already in the middle: what was measured stands)
+        return length
+    scaled = PiecewisePoly(np.ldexp(poly.coefs[0], shift), np.ldexp(poly.ends, shift))
+    return math.ldexp(curve_length(scaled), -shift)
 
 
 @lru_cache(maxsize=16)
