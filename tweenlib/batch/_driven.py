@@ -93,7 +93,7 @@ from typing import Any
 import numpy as np
 
 from tweenlib.batch import _inputs as check
-from tweenlib.tween.animation import check_dt
+from tweenlib.tween.animation import check_dt, check_new_driver
 from tweenlib.tween.columns import IntArray
 from tweenlib.typing import Driven
 
@@ -144,15 +144,9 @@ class DrivenBatch:
         killed, ``TypeError`` for ``driver=None``; the batch is left as it was.
         """
         name = type(self).__name__
-        if driver is None:
-            raise TypeError(f"driver must be the object that drives this {name}, got None")
-        if self._driver is driver:
-            raise ValueError(f"this {name} is already added to {driver!r}")
-        if self._driver is not None:
-            raise ValueError(
-                f"this {name} already belongs to another Tweener ({self._driver!r}); "
-                f"remove it there before adding it to {driver!r}"
-            )
+        check_new_driver(
+            self, self._driver, driver, f"remove it there before adding it to {driver!r}"
+        )
         if self._killed:
             raise ValueError(f"this {name} is killed: it cannot be added to {driver!r}")
         self._driver = driver

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from tweenlib.tween.animation import check_dt
+from tweenlib.tween.animation import check_dt, check_new_driver
 
 __all__ = ["DrivenGroup"]
 
@@ -39,17 +39,9 @@ class DrivenGroup:
         """Be driven by ``driver`` (what ``driver.add(self)`` calls): from then on
         :meth:`update` is refused, ``driver`` advances this one. ``ValueError`` for itself,
         a second driver, or a Tweener this one drives (a cycle); nothing changes then."""
-        if driver is None:
-            raise TypeError("driver must be the Tweener that drives this one, got None")
         if driver is self:
             raise ValueError(f"a Tweener cannot be added to itself ({self!r})")
-        if self._driver is driver:
-            raise ValueError(f"this Tweener is already added to {driver!r}")
-        if self._driver is not None:
-            raise ValueError(
-                f"this Tweener already belongs to another Tweener ({self._driver!r}); "
-                f"a group has one parent"
-            )
+        check_new_driver(self, self._driver, driver, "a group has one parent")
         node: object | None = driver
         while isinstance(node, DrivenGroup):  # (Tweener is the only DrivenGroup)
             if node is self:

@@ -93,6 +93,19 @@ def check_dt(dt: float) -> float:
     return x
 
 
+def check_new_driver(owner: object, current: object, driver: object, hint: str) -> None:
+    """The checks of ``owner.bind(driver)`` that every driven thing makes (a batch, a
+    group Tweener): ``TypeError`` for None, ``ValueError`` if ``owner`` is driven already
+    (``current``, by ``driver`` or another; ``hint`` says what to do then)."""
+    name = type(owner).__name__
+    if driver is None:
+        raise TypeError(f"driver must be the object that drives this {name}, got None")
+    if current is driver:
+        raise ValueError(f"this {name} is already added to {driver!r}")
+    if current is not None:
+        raise ValueError(f"this {name} already belongs to another Tweener ({current!r}); {hint}")
+
+
 def check_callback(name: str, fn: Any) -> Callback:
     """``fn`` if it is callable or None, else ``TypeError`` naming ``name``."""
     if fn is not None and not callable(fn):
