@@ -418,8 +418,30 @@ class BezierSpline(Keyframed, Spline):
         return {"ctrl": self._ctrl, "closed": self._closed, "times": times}
 
     def __repr__(self) -> str:
+        """The call that rebuilds it: ``from_segments`` with the control points, closedness
+        and keyframe times (left out when they are ``0, 1, …``), each float by its shortest
+        ``repr``, so ``eval`` gives the same control points, times and closedness to the bit.
+
+        The coefficients are then bit for bit those of a spline made from its control points
+        (the constructor, :meth:`from_segments`, :meth:`from_curves`). A spline made by
+        :meth:`split`, :meth:`reversed` or :meth:`from_spline` computed its coefficients from
+        differences taken before the segment's start was added in, which its control points
+        do not record; the rebuilt one's agree to rounding: within ``4**(degree + 1) · eps ·
+        M`` (eps = 2**-52, M the largest control-point coordinate of the spline and of those
+        it was cut from, whose rounding its coefficients carry; tested up to degree 5), as
+        :func:`~tweenlib.curves.serialize.from_dict` gives them.
+
+        >>> s = BezierSpline([(0, 0), (1, 1), (2, 0), (3, -1), (4, 0)], 2, times=[0, 0.5, 2])
+        >>> r = repr(s.split(1.5)[1])
+        >>> r[r.index("closed") :]
+        'closed=False, times=[1.25, 2.0])'
+        >>> eval(r).times.tolist()
+        [1.25, 2.0]
+        """
+        times = "" if self._keys.is_uniform else f", times={self._keys.values.tolist()!r}"
         return (
-            f"{type(self).__name__}.from_segments({self._ctrl.tolist()!r}, closed={self._closed})"
+            f"{type(self).__name__}.from_segments({self._ctrl.tolist()!r}, "
+            f"closed={self._closed}{times})"
         )
 
     @classmethod
